@@ -1,0 +1,40 @@
+/* The one generic pair loop over the cell list, written once and instantiated for each interaction (density and
+   force sums, neighbour counts in the tests) by inlining a static pair function. Each pair closer than sqrt(rc2)
+   with at least one owned side is visited exactly once: owned-owned pairs are halved, owned-ghost pairs are
+   computed here for the owned side and on the ghost's rank for the other. */
+#ifndef SPHWAVE_PAIRLOOP_H
+#define SPHWAVE_PAIRLOOP_H
+#include "sph_parallel.h"
+
+typedef void (*SPHPairFn)(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2);
+
+static inline __attribute__((always_inline)) void CellListForEachPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)
+{
+  /* half stencil: the cell itself, then east, north-west, north, north-east */
+  static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const PetscInt   gx = cl->gx, gy = cl->gy;
+  const PetscReal *x = cl->x, *y = cl->y;
+  const PetscInt  *owner = cl->owner, *start = cl->start;
+
+  for (PetscInt cj = 0; cj < gy; cj++) {
+    for (PetscInt ci = 0; ci < gx; ci++) {
+      const PetscInt c = ci + gx * cj;
+      for (int o = 0; o < 5; o++) {
+        const PetscInt di = ci + off[o][0], dj = cj + off[o][1];
+        if (di < 0 || di >= gx || dj >= gy) continue;
+        const PetscInt d = di + gx * dj;
+        if (!cl->nown[c] && !cl->nown[d]) continue;
+        for (PetscInt i = start[c]; i < start[c + 1]; i++) {
+          const PetscReal xi = x[i], yi = y[i];
+          const int       oi = owner[i] >= 0;
+          for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < start[d + 1]; j++) {
+            if (!oi && owner[j] < 0) continue;
+            const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+            if (r2 < rc2) fn(ctx, i, j, dx, dy, r2);
+          }
+        }
+      }
+    }
+  }
+}
+#endif

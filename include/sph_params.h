@@ -1,0 +1,36 @@
+/* Run-time parameters of the SPH scheme, read once from the options database (-sph_*, -output_*). */
+#ifndef SPHWAVE_PARAMS_H
+#define SPHWAVE_PARAMS_H
+#include <petscsys.h>
+
+typedef struct {
+  /* resolution and kernel */
+  PetscReal dx;         /* particle spacing, m */
+  PetscReal hcoef;      /* h = hcoef * dx */
+  PetscReal h;          /* smoothing length, m (derived) */
+  PetscReal skin;       /* extra cell width as a fraction of 2h: particles may drift skin*h before a migration */
+  /* fluid */
+  PetscReal rho0;       /* reference density, kg/m^3 */
+  PetscReal gamma;      /* Tait exponent */
+  PetscReal bcoef;      /* B = bcoef rho0 g H / gamma */
+  PetscReal g;          /* gravity magnitude, m/s^2 */
+  PetscReal B, c0;      /* derived once the scene gives H */
+  PetscReal alpha, beta;/* Monaghan artificial viscosity; both zero: the term is not computed */
+  /* boundaries */
+  PetscInt  wall_rows;  /* rows of fixed boundary particles */
+  /* time */
+  PetscReal cfl;
+  PetscReal tfinal;     /* s */
+  PetscInt  max_steps;  /* stop after this many steps (-1: no limit) */
+  /* output */
+  char      output_dir[PETSC_MAX_PATH_LEN];
+  PetscReal output_interval; /* simulated s between snapshots; 0: none */
+  PetscReal diag_interval;   /* simulated s between diagnostics rows */
+  PetscBool quiet;
+} SPHParams;
+
+/* Reads every -sph_* / -output_* option (with -help text), checks ranges with messages naming the option. */
+PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par);
+/* Derives B and c0 from the representative depth H of the scene. */
+PetscErrorCode SPHParamsSetDepth(SPHParams *par, PetscReal H);
+#endif

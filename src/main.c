@@ -1,0 +1,17 @@
+static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Particle Hydrodynamics (Dalrymple & Knio 2001).\n"
+                           "Run a scene with:  mpirun -n 2 sphwave -options_file input/dambreak.opts [-option value ...]\n"
+                           "Options are grouped as -sph_* (scheme), -tank_* and -<scene>_* (geometry), -output_* (files).\n\n";
+
+#include "sph_output.h"
+
+int main(int argc, char **argv)
+{
+  Sim *sim = NULL;
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
+  PetscCall(SimRun(sim));
+  PetscCall(SimDestroy(&sim));
+  PetscCall(PetscFinalize());
+  return 0;
+}

@@ -1,0 +1,81 @@
+/* Decomposition: a DMDA is only the logical cell grid; it decides which rank owns which block of cells. */
+#include "sph_parallel.h"
+
+PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, Decomp *dec)
+{
+  const PetscInt    *lx, *ly;
+  const PetscMPIInt *nb;
+  PetscMPIInt        rank;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(dec, sizeof(*dec)));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  for (int d = 0; d < 2; d++) PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d, (double)lo[d], (double)hi[d]);
+  dec->M = (PetscInt)PetscFloorReal((hi[0] - lo[0]) / minwidth);
+  dec->N = (PetscInt)PetscFloorReal((hi[1] - lo[1]) / minwidth);
+  PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)minwidth);
+  for (int d = 0; d < 2; d++) dec->lo[d] = lo[d];
+  dec->w[0] = (hi[0] - lo[0]) / dec->M;
+  dec->w[1] = (hi[1] - lo[1]) / dec->N;
+  /* stencil width 1 and a box stencil give the 8 neighbour ranks; DMDA needs at least one cell per rank */
+  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &dec->da));
+  PetscCall(DMSetUp(dec->da));
+  PetscCall(DMDAGetCorners(dec->da, &dec->xs, &dec->ys, NULL, &dec->xm, &dec->ym, NULL));
+  PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(dec->da, &lx, &ly, NULL));
+  PetscCall(PetscMalloc2(dec->pm + 1, &dec->cx, dec->pn + 1, &dec->cy));
+  dec->cx[0] = dec->cy[0] = 0;
+  for (PetscInt i = 0; i < dec->pm; i++) dec->cx[i + 1] = dec->cx[i] + lx[i];
+  for (PetscInt j = 0; j < dec->pn; j++) dec->cy[j + 1] = dec->cy[j] + ly[j];
+  dec->pi = rank % dec->pm; /* DMDA ranks are x-fastest */
+  dec->pj = rank / dec->pm;
+  PetscCall(DMDAGetNeighbors(dec->da, &nb));
+  for (int k = 0; k < 9; k++) {
+    const PetscInt ox = k % 3 - 1, oy = k / 3 - 1, qi = dec->pi + ox, qj = dec->pj + oy;
+    dec->nb[k] = nb[k];
+    if (nb[k] < 0) continue;
+    dec->box[k][0] = lo[0] + dec->w[0] * dec->cx[qi];
+    dec->box[k][1] = lo[0] + dec->w[0] * dec->cx[qi + 1];
+    dec->box[k][2] = lo[1] + dec->w[1] * dec->cy[qj];
+    dec->box[k][3] = lo[1] + dec->w[1] * dec->cy[qj + 1];
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DecompDestroy(Decomp *dec)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree2(dec->cx, dec->cy));
+  PetscCall(DMDestroy(&dec->da));
+  PetscFunctionReturn(0);
+}
+
+/* Index of the interval of starts[] (n+1 entries) that holds cell c. */
+static PetscInt FindRange(const PetscInt *starts, PetscInt n, PetscInt c)
+{
+  PetscInt a = 0, b = n; /* starts[a] <= c < starts[b] */
+  while (b - a > 1) {
+    const PetscInt mid = (a + b) / 2;
+    if (starts[mid] <= c) a = mid;
+    else b = mid;
+  }
+  return a;
+}
+
+/* Cell index along one axis, clamped to [0, n): particles outside the grid (or NaN) go to the edge cells.
+   Clamping in floating point first avoids an overflowing cast. */
+static PetscInt ClampedCell(PetscReal s, PetscInt n)
+{
+  const PetscReal c = PetscFloorReal(s);
+  if (!(c >= 0)) return 0;
+  if (c >= (PetscReal)n) return n - 1;
+  return (PetscInt)c;
+}
+
+/* Half-open cells (floor) give each particle exactly one owner. */
+PetscMPIInt DecompOwner(const Decomp *dec, PetscReal x, PetscReal y)
+{
+  const PetscInt ci = ClampedCell((x - dec->lo[0]) / dec->w[0], dec->M);
+  const PetscInt cj = ClampedCell((y - dec->lo[1]) / dec->w[1], dec->N);
+  return (PetscMPIInt)(FindRange(dec->cx, dec->pm, ci) + dec->pm * FindRange(dec->cy, dec->pn, cj));
+}

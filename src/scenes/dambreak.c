@@ -1,0 +1,90 @@
+/* Dam break of Martin & Moyce (1952): a column a wide and n^2 a high (n^2 = 2 by default) against the back wall,
+   collapsing along a dry bed. Writes the surge front as front.csv: t, x_front, T = t sqrt(2g/a), Z = x_front/a. */
+#include "sph_sim.h"
+
+typedef struct {
+  TankGeometry tank;
+  PetscReal    a, height;
+  FILE        *front;
+} DamBreakCtx;
+
+static PetscReal DamBreakSurface(void *ctx, PetscReal x)
+{
+  const DamBreakCtx *c = (const DamBreakCtx *)ctx;
+  return x <= c->a ? c->height : -PETSC_MAX_REAL;
+}
+
+static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSink *sink)
+{
+  DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
+
+  PetscFunctionBeginUser;
+  PetscCall(TankLayFluidBlock(par, 0.0, c->a, c->height, sink));
+  PetscCall(TankLayWalls(&c->tank, par, DamBreakSurface, c, sink));
+  PetscFunctionReturn(0);
+}
+
+/* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0. */
+static PetscErrorCode DamBreakMonitor(Scene *scene, Sim *sim, PetscBool final)
+{
+  DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
+  SimParticles P;
+  PetscReal    loc = -PETSC_MAX_REAL, xf;
+
+  PetscFunctionBeginUser;
+  (void)final;
+  PetscCall(SimGetParticles(sim, &P));
+  for (PetscInt p = 0; p < P.n; p++)
+    if (P.kind[p] == SPH_KIND_FLUID && P.x[2 * p] <= scene->tank_hi[0] && P.x[2 * p] > loc) loc = P.x[2 * p];
+  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCallMPI(MPI_Allreduce(&loc, &xf, 1, MPIU_REAL, MPI_MAX, sim->comm));
+  xf += 0.5 * sim->par.dx;
+  if (sim->rank == 0) {
+    if (!c->front) {
+      char path[PETSC_MAX_PATH_LEN];
+      PetscCall(PetscSNPrintf(path, sizeof(path), "%s/front.csv", sim->par.output_dir));
+      c->front = fopen(path, "w");
+      PetscCheck(c->front, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
+      fprintf(c->front, "t,x_front,T,Z\n");
+    }
+    fprintf(c->front, "%.8e,%.8e,%.6f,%.6f\n", (double)sim->t, (double)xf, (double)(sim->t * PetscSqrtReal(2.0 * sim->par.g / c->a)), (double)(xf / c->a));
+    fflush(c->front);
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DamBreakDestroy(Scene *scene)
+{
+  DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
+
+  PetscFunctionBeginUser;
+  if (c && c->front) fclose(c->front);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *scene)
+{
+  DamBreakCtx *c;
+  PetscReal    a = 0.05715, height = -1; /* Martin & Moyce's a = 2.25 in */
+
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, NULL, "Dam break", "sphwave");
+  PetscCall(PetscOptionsReal("-dambreak_width", "Column width a (m), rounded to a multiple of -sph_dx", "", a, &a, NULL));
+  PetscCall(PetscOptionsReal("-dambreak_height", "Column height (m); default 2a", "", height, &height, NULL));
+  PetscOptionsEnd();
+  PetscCheck(a > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dambreak_width %g must be > 0 m", (double)a);
+  if (height <= 0) height = 2.0 * a;
+  PetscCall(PetscNew(&c));
+  PetscCall(TankGeometryFromOptions(comm, &c->tank, 8.0 * a, 1.5 * height));
+  c->a      = PetscMax(1.0, round(a / par->dx)) * par->dx;
+  c->height = PetscMax(1.0, round(height / par->dx)) * par->dx;
+  PetscCheck(c->a < c->tank.length && c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "The column (-dambreak_width %g, -dambreak_height %g m) must fit in the tank (-tank_length %g, -tank_height %g m)", (double)c->a, (double)c->height, (double)c->tank.length, (double)c->tank.height);
+  scene->ctx        = c;
+  scene->H          = c->height;
+  scene->lay        = DamBreakLay;
+  scene->body_force = SceneBodyForceGravity;
+  scene->monitor    = DamBreakMonitor;
+  scene->destroy    = DamBreakDestroy;
+  TankSetExtent(&c->tank, par, scene);
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,76 @@
+/* The rectangular tank shared by the scenes: sizes, walls of boundary particles, hydrostatic fluid blocks.
+   Walls continue the fluid lattice: the first wall row sits dx/2 outside the wall surface, the first fluid row dx/2
+   inside it, a full spacing apart (half a spacing starves the lowest fluid row of pressure). */
+#include "sph_scene.h"
+#include "sph_eos.h"
+
+/* Sizes are whole multiples of dx so that walls and fluid share one lattice. */
+static PetscReal RoundToLattice(PetscReal L, PetscReal dx) { return PetscMax(1.0, round(L / dx)) * dx; }
+
+PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, TankGeometry *tank, PetscReal default_length, PetscReal default_height)
+{
+  PetscFunctionBeginUser;
+  tank->length = default_length;
+  tank->height = default_height;
+  PetscOptionsBegin(comm, NULL, "Tank", "sphwave");
+  PetscCall(PetscOptionsReal("-tank_length", "Interior length of the tank (m)", "", tank->length, &tank->length, NULL));
+  PetscCall(PetscOptionsReal("-tank_height", "Height of the tank walls (m)", "", tank->height, &tank->height, NULL));
+  PetscOptionsEnd();
+  PetscCheck(tank->length > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_length %g must be > 0 m", (double)tank->length);
+  PetscCheck(tank->height > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_height %g must be > 0 m", (double)tank->height);
+  PetscFunctionReturn(0);
+}
+
+void TankSetExtent(const TankGeometry *tank, const SPHParams *par, Scene *scene)
+{
+  const PetscReal L = RoundToLattice(tank->length, par->dx), Ht = RoundToLattice(tank->height, par->dx);
+  const PetscReal wall = par->wall_rows * par->dx, margin = 2.0 * par->h;
+
+  scene->lo[0]      = -wall - margin;
+  scene->lo[1]      = -wall - margin;
+  scene->hi[0]      = L + wall + margin;
+  scene->hi[1]      = Ht + 0.5 * Ht + margin; /* headroom for splashes above the walls */
+  scene->tank_lo[0] = 0.0;
+  scene->tank_lo[1] = 0.0;
+  scene->tank_hi[0] = L;
+  scene->tank_hi[1] = PETSC_MAX_REAL; /* open top */
+}
+
+PetscReal HydrostaticDensity(const SPHParams *par, PetscReal depth)
+{
+  if (depth <= 0) return par->rho0;
+  return sph_eos_density(par->rho0 * par->g * depth, par->rho0, par->B, par->gamma);
+}
+
+PetscErrorCode TankLayFluidBlock(const SPHParams *par, PetscReal x0, PetscReal x1, PetscReal y1, ParticleSink *sink)
+{
+  const PetscReal dx = par->dx;
+  const PetscInt  i0 = (PetscInt)round(x0 / dx), i1 = (PetscInt)round(x1 / dx), nj = (PetscInt)round(y1 / dx);
+  const PetscReal top = nj * dx;
+
+  PetscFunctionBeginUser;
+  for (PetscInt j = 0; j < nj; j++)
+    for (PetscInt i = i0; i < i1; i++) {
+      const PetscReal y = (j + 0.5) * dx;
+      PetscCall(sink->emit(sink, (i + 0.5) * dx, y, SPH_KIND_FLUID, HydrostaticDensity(par, top - y)));
+    }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TankLayWalls(const TankGeometry *tank, const SPHParams *par, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink)
+{
+  const PetscReal dx = par->dx;
+  const PetscInt  nx = (PetscInt)round(RoundToLattice(tank->length, dx) / dx), ny = (PetscInt)round(RoundToLattice(tank->height, dx) / dx);
+  const PetscInt  R  = par->wall_rows;
+
+  PetscFunctionBeginUser;
+  /* every lattice point within R rows outside the interior: corners are filled as well */
+  for (PetscInt j = -R; j < ny; j++)
+    for (PetscInt i = -R; i < nx + R; i++) {
+      const PetscReal x = (i + 0.5) * dx, y = (j + 0.5) * dx;
+      if (i >= 0 && i < nx && j >= 0) continue;
+      const PetscReal top = surface ? surface(ctx, x) : -PETSC_MAX_REAL;
+      PetscCall(sink->emit(sink, x, y, SPH_KIND_BOUNDARY, HydrostaticDensity(par, top - y)));
+    }
+  PetscFunctionReturn(0);
+}
