@@ -17,7 +17,8 @@ struct Sim;
 typedef struct Scene {
   char      name[64];
   PetscReal lo[2], hi[2];           /* extent of the cell grid, m: every particle should stay inside */
-  PetscReal tank_lo[2], tank_hi[2]; /* the tank's interior: a fluid particle outside it has leaked through a wall */
+  PetscReal tank_lo[2], tank_hi[2]; /* bounds of the first wall rows and the wall top: fluid below tank_hi[1] and
+                                       outside [tank_lo, tank_hi] has leaked through a wall */
   PetscReal H;                      /* representative depth for the equation of state, m */
   void     *ctx;
   /* lays every particle once (called on every rank; the sink keeps those the rank owns) */
@@ -44,7 +45,8 @@ PetscErrorCode SceneBodyForceGravity(Scene *scene, const SPHParams *par, PetscRe
 typedef struct {
   PetscReal length, height; /* interior [0, length] x [0, height], m */
 } TankGeometry;
-PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, TankGeometry *tank, PetscReal default_length, PetscReal default_height);
+/* Reads -tank_length and -tank_height, rounded to whole multiples of dx so walls and fluid share one lattice. */
+PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, const SPHParams *par, TankGeometry *tank, PetscReal default_length, PetscReal default_height);
 /* Cell-grid extent and interior of the tank (walls outside the interior, headroom above). */
 void           TankSetExtent(const TankGeometry *tank, const SPHParams *par, Scene *scene);
 /* Density that the Tait equation gives at the given depth below a free surface (rho0 at or above it). */

@@ -24,7 +24,8 @@ static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSi
   PetscFunctionReturn(0);
 }
 
-/* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0. */
+/* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0; particles
+   that splashed over the end wall do not count. */
 static PetscErrorCode DamBreakMonitor(Scene *scene, Sim *sim, PetscBool final)
 {
   DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
@@ -75,7 +76,7 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
   PetscCheck(a > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dambreak_width %g must be > 0 m", (double)a);
   if (height <= 0) height = 2.0 * a;
   PetscCall(PetscNew(&c));
-  PetscCall(TankGeometryFromOptions(comm, &c->tank, 8.0 * a, 1.5 * height));
+  PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 8.0 * a, 1.5 * height));
   c->a      = PetscMax(1.0, round(a / par->dx)) * par->dx;
   c->height = PetscMax(1.0, round(height / par->dx)) * par->dx;
   PetscCheck(c->a < c->tank.length && c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "The column (-dambreak_width %g, -dambreak_height %g m) must fit in the tank (-tank_length %g, -tank_height %g m)", (double)c->a, (double)c->height, (double)c->tank.length, (double)c->tank.height);

@@ -17,7 +17,7 @@ static PetscErrorCode StillLay(Scene *scene, const SPHParams *par, ParticleSink 
   StillCtx *c = (StillCtx *)scene->ctx;
 
   PetscFunctionBeginUser;
-  PetscCall(TankLayFluidBlock(par, 0.0, scene->tank_hi[0], c->depth, sink));
+  PetscCall(TankLayFluidBlock(par, 0.0, c->tank.length, c->depth, sink));
   PetscCall(TankLayWalls(&c->tank, par, StillSurface, c, sink));
   PetscFunctionReturn(0);
 }
@@ -28,7 +28,7 @@ PetscErrorCode SceneCreate_Still(MPI_Comm comm, const SPHParams *par, Scene *sce
 
   PetscFunctionBeginUser;
   PetscCall(PetscNew(&c));
-  PetscCall(TankGeometryFromOptions(comm, &c->tank, 0.8, 0.6));
+  PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 0.8, 0.6));
   c->depth = 0.4;
   PetscOptionsBegin(comm, NULL, "Still water", "sphwave");
   PetscCall(PetscOptionsReal("-tank_depth", "Still-water depth (m), rounded to a multiple of -sph_dx", "", c->depth, &c->depth, NULL));

@@ -7,7 +7,7 @@
 /* Sizes are whole multiples of dx so that walls and fluid share one lattice. */
 static PetscReal RoundToLattice(PetscReal L, PetscReal dx) { return PetscMax(1.0, round(L / dx)) * dx; }
 
-PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, TankGeometry *tank, PetscReal default_length, PetscReal default_height)
+PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, const SPHParams *par, TankGeometry *tank, PetscReal default_length, PetscReal default_height)
 {
   PetscFunctionBeginUser;
   tank->length = default_length;
@@ -18,22 +18,25 @@ PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, TankGeometry *tank, PetscR
   PetscOptionsEnd();
   PetscCheck(tank->length > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_length %g must be > 0 m", (double)tank->length);
   PetscCheck(tank->height > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_height %g must be > 0 m", (double)tank->height);
+  tank->length = RoundToLattice(tank->length, par->dx);
+  tank->height = RoundToLattice(tank->height, par->dx);
   PetscFunctionReturn(0);
 }
 
 void TankSetExtent(const TankGeometry *tank, const SPHParams *par, Scene *scene)
 {
-  const PetscReal L = RoundToLattice(tank->length, par->dx), Ht = RoundToLattice(tank->height, par->dx);
+  const PetscReal L = tank->length, Ht = tank->height;
   const PetscReal wall = par->wall_rows * par->dx, margin = 2.0 * par->h;
 
   scene->lo[0]      = -wall - margin;
   scene->lo[1]      = -wall - margin;
   scene->hi[0]      = L + wall + margin;
   scene->hi[1]      = Ht + 0.5 * Ht + margin; /* headroom for splashes above the walls */
-  scene->tank_lo[0] = 0.0;
-  scene->tank_lo[1] = 0.0;
-  scene->tank_hi[0] = L;
-  scene->tank_hi[1] = PETSC_MAX_REAL; /* open top */
+  /* a fluid particle beyond the first row of wall particles, below the top of the walls, went through a wall */
+  scene->tank_lo[0] = -0.5 * par->dx;
+  scene->tank_lo[1] = -0.5 * par->dx;
+  scene->tank_hi[0] = L + 0.5 * par->dx;
+  scene->tank_hi[1] = Ht;
 }
 
 PetscReal HydrostaticDensity(const SPHParams *par, PetscReal depth)
@@ -60,7 +63,7 @@ PetscErrorCode TankLayFluidBlock(const SPHParams *par, PetscReal x0, PetscReal x
 PetscErrorCode TankLayWalls(const TankGeometry *tank, const SPHParams *par, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink)
 {
   const PetscReal dx = par->dx;
-  const PetscInt  nx = (PetscInt)round(RoundToLattice(tank->length, dx) / dx), ny = (PetscInt)round(RoundToLattice(tank->height, dx) / dx);
+  const PetscInt  nx = (PetscInt)round(tank->length / dx), ny = (PetscInt)round(tank->height / dx);
   const PetscInt  R  = par->wall_rows;
 
   PetscFunctionBeginUser;

@@ -1,0 +1,60 @@
+# Unit tests (Check) and MPI cases at 1-4 ranks; labels: quick (seconds) and validation (physics against
+# theory and experiment, a few minutes). Select with ctest -L quick / ctest -L validation.
+set(MPI_TEST_ENV "CK_FORK=no;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+set(PY /usr/bin/python3)  # Debian's Python, which has h5py and numpy
+
+add_executable(test_physics test_physics.c)
+target_include_directories(test_physics PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_physics PRIVATE PkgConfig::CHECK m)
+add_test(NAME physics COMMAND test_physics)
+set_tests_properties(physics PROPERTIES LABELS quick TIMEOUT 60 ENVIRONMENT "CK_FORK=no")
+
+add_executable(test_parallel test_parallel.c)
+target_link_libraries(test_parallel PRIVATE sphcore PkgConfig::CHECK)
+foreach(np 1 2 3 4)
+  add_test(NAME parallel_np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe $<TARGET_FILE:test_parallel>)
+  set_tests_properties(parallel_np${np} PROPERTIES LABELS quick ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2 TIMEOUT 300)
+endforeach()
+
+add_executable(test_snapshot test_snapshot.c)
+target_link_libraries(test_snapshot PRIVATE sphcore)
+foreach(np 1 3)
+  add_test(NAME snapshot_np${np} COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+           ${MPIEXEC_EXECUTABLE} -n ${np} --oversubscribe $<TARGET_FILE:test_snapshot> ${CMAKE_CURRENT_BINARY_DIR}/snapshot_np${np})
+  add_test(NAME snapshot_check_np${np} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${CMAKE_CURRENT_BINARY_DIR}/snapshot_np${np} --expect-snapshots 3 --require-paraview)
+  set_tests_properties(snapshot_np${np} PROPERTIES LABELS quick FIXTURES_SETUP snap${np} TIMEOUT 120)
+  set_tests_properties(snapshot_check_np${np} PROPERTIES LABELS quick FIXTURES_REQUIRED snap${np} TIMEOUT 600)
+endforeach()
+
+# Runs of the solver itself, checked by scripts that read its output.
+set(SPHWAVE $<TARGET_FILE:sphwave>)
+set(RUNDIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
+
+# The default scene end to end at 2 ranks, opened by ParaView and h5py.
+add_test(NAME dambreak_output_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts
+         -sph_dx 0.0028575 -sph_tfinal 0.02 -output_interval 0.005 -output_dir ${RUNDIR}/dambreak_output -quiet)
+add_test(NAME dambreak_output_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${RUNDIR}/dambreak_output --expect-snapshots 5 --require-paraview)
+set_tests_properties(dambreak_output_np2 PROPERTIES LABELS quick FIXTURES_SETUP dbout TIMEOUT 300)
+set_tests_properties(dambreak_output_check PROPERTIES LABELS quick FIXTURES_REQUIRED dbout TIMEOUT 600)
+
+# Still water stays still (1 s at H/dx = 20).
+add_test(NAME still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/still.opts
+         -tank_length 0.4 -tank_height 0.3 -tank_depth 0.2 -sph_dx 0.01 -sph_tfinal 1.0 -output_interval 1.0 -output_dir ${RUNDIR}/still -quiet)
+add_test(NAME still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_still.py ${RUNDIR}/still)
+set_tests_properties(still_np2 PROPERTIES LABELS validation FIXTURES_SETUP still TIMEOUT 600)
+set_tests_properties(still_check PROPERTIES LABELS validation FIXTURES_REQUIRED still TIMEOUT 120)
+
+# Dam break against Martin & Moyce at a/dx = 20 and 40, no leaks through the walls.
+set(DX_a20 0.0028575)
+set(DX_a40 0.00142875)
+foreach(res 20 40)
+  add_test(NAME dambreak_a${res}_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+           ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts
+           -sph_dx ${DX_a${res}} -sph_tfinal 0.15 -output_interval 0.05 -output_dir ${RUNDIR}/dambreak_a${res} -quiet)
+  set_tests_properties(dambreak_a${res}_np2 PROPERTIES LABELS validation FIXTURES_SETUP "db${res}" TIMEOUT 1200)
+endforeach()
+add_test(NAME dambreak_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_a20 ${RUNDIR}/dambreak_a40
+         --reference ${CMAKE_CURRENT_SOURCE_DIR}/data/martin_moyce_1952_n2_a2.25in.csv)
+set_tests_properties(dambreak_check PROPERTIES LABELS validation FIXTURES_REQUIRED "db20;db40" TIMEOUT 120)

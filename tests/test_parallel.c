@@ -1,0 +1,240 @@
+/* Parallel tests at any rank count: cell-list neighbours against brute force, conservation through migration over
+   200 dam-break steps, and rank independence (this rank count against one rank). Assertions are collective. */
+#include <check.h>
+#include <stdlib.h>
+#include "sph_sim.h"
+#include "sph_pairloop.h"
+
+static PetscBool AllTrue(PetscBool ok)
+{
+  int l = ok ? 1 : 0, g = 0;
+  MPI_Allreduce(&l, &g, 1, MPI_INT, MPI_LAND, PETSC_COMM_WORLD);
+  return g ? PETSC_TRUE : PETSC_FALSE;
+}
+
+/* ---- neighbours ---- */
+typedef struct {
+  PetscInt  *count;
+  PetscReal *idsum, *idsq; /* the test stores each particle's id in its mass field */
+  const PetscReal *id;
+} CountCtx;
+
+static inline __attribute__((always_inline)) void CountPair(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  CountCtx *c = (CountCtx *)ctx;
+  (void)dx; (void)dy; (void)r2;
+  c->count[i]++; c->idsum[i] += c->id[j]; c->idsq[i] += c->id[j] * c->id[j];
+  c->count[j]++; c->idsum[j] += c->id[i]; c->idsq[j] += c->id[i] * c->id[i];
+}
+
+static void CountAll(const CellList *cl, PetscReal rc2, CountCtx *c) { CellListForEachPair(cl, rc2, c, CountPair); }
+
+START_TEST(neighbours_match_brute_force)
+{
+  const PetscReal lo[2] = {0, 0}, hi[2] = {1.0, 0.6}, h = 0.02, rc = 2 * h, skin = 0.2 * rc;
+  const PetscInt  N = 3000;
+  Decomp          dec;
+  Halo            halo;
+  CellList        cl;
+  PetscMPIInt     rank;
+  PetscReal      *all, *x, *v, *rho, *m;
+  PetscInt       *kind, n = 0, bad = 0;
+
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, &dec) == 0);
+  ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
+  ck_assert(CellListCreate(&dec, &cl) == 0);
+  /* the same global set on every rank: random points, points exactly on every rank-box corner, and points up to
+     skin/2 outside their owner's box (drift since the last migration) */
+  all = malloc(sizeof(PetscReal) * 2 * (N + 64));
+  srand(12345);
+  PetscInt Ng = 0;
+  for (PetscInt p = 0; p < N; p++, Ng++) {
+    all[2 * Ng]     = hi[0] * rand() / (double)RAND_MAX;
+    all[2 * Ng + 1] = hi[1] * rand() / (double)RAND_MAX;
+  }
+  for (PetscInt i = 0; i <= dec.pm; i++)
+    for (PetscInt j = 0; j <= dec.pn && Ng < N + 64; j++, Ng++) {
+      all[2 * Ng]     = PetscMin(dec.lo[0] + dec.w[0] * dec.cx[i], hi[0] * (1 - 1e-12));
+      all[2 * Ng + 1] = PetscMin(dec.lo[1] + dec.w[1] * dec.cy[j], hi[1] * (1 - 1e-12));
+    }
+  x = malloc(sizeof(PetscReal) * 2 * Ng); v = calloc(2 * Ng, sizeof(PetscReal)); rho = malloc(sizeof(PetscReal) * Ng); m = malloc(sizeof(PetscReal) * Ng); kind = calloc(Ng, sizeof(PetscInt));
+  for (PetscInt p = 0; p < Ng; p++) {
+    if (DecompOwner(&dec, all[2 * p], all[2 * p + 1]) != rank) continue;
+    x[2 * n] = all[2 * p]; x[2 * n + 1] = all[2 * p + 1]; rho[n] = 1000; m[n] = (PetscReal)p; n++;
+  }
+  /* drift every tenth owned particle by just under skin/2 along a diagonal, keeping the global copy in step */
+  for (PetscInt q = 0; q < n; q += 10) {
+    const PetscReal d = 0.49 * skin / PetscSqrtReal(2.0) * ((q / 10) % 2 ? 1 : -1);
+    x[2 * q] += d; x[2 * q + 1] += d;
+  }
+  /* brute force needs the drifted positions too: gather them */
+  {
+    PetscMPIInt size, *cnt, *dsp;
+    PetscReal  *buf, *gbuf;
+    MPI_Comm_size(PETSC_COMM_WORLD, &size);
+    cnt = malloc(sizeof(PetscMPIInt) * size); dsp = malloc(sizeof(PetscMPIInt) * size);
+    PetscMPIInt mine = (PetscMPIInt)(3 * n);
+    MPI_Allgather(&mine, 1, MPI_INT, cnt, 1, MPI_INT, PETSC_COMM_WORLD);
+    dsp[0] = 0;
+    for (int r = 1; r < size; r++) dsp[r] = dsp[r - 1] + cnt[r - 1];
+    buf = malloc(sizeof(PetscReal) * 3 * (n + 1)); gbuf = malloc(sizeof(PetscReal) * 3 * Ng);
+    for (PetscInt q = 0; q < n; q++) { buf[3 * q] = x[2 * q]; buf[3 * q + 1] = x[2 * q + 1]; buf[3 * q + 2] = m[q]; }
+    MPI_Allgatherv(buf, mine, MPIU_REAL, gbuf, cnt, dsp, MPIU_REAL, PETSC_COMM_WORLD);
+    for (PetscInt k = 0; k < Ng; k++) { const PetscInt p = (PetscInt)gbuf[3 * k + 2]; all[2 * p] = gbuf[3 * k]; all[2 * p + 1] = gbuf[3 * k + 1]; }
+    free(cnt); free(dsp); free(buf); free(gbuf);
+  }
+  ck_assert(HaloExchange(&halo, &dec, n, x, v, rho, m, kind) == 0);
+  ck_assert(CellListBuild(&cl, &dec, n, x, v, rho, m, kind, &halo) == 0);
+  {
+    PetscInt  *count = calloc(cl.n, sizeof(PetscInt));
+    PetscReal *idsum = calloc(cl.n, sizeof(PetscReal)), *idsq = calloc(cl.n, sizeof(PetscReal));
+    CountCtx   c     = {count, idsum, idsq, cl.m};
+    CountAll(&cl, rc * rc, &c);
+    for (PetscInt q = 0; q < n; q++) {
+      const PetscInt s = cl.slot[q], id = (PetscInt)m[q];
+      PetscInt       bc = 0;
+      PetscReal      bs = 0, bq = 0;
+      for (PetscInt k = 0; k < Ng; k++) {
+        if (k == id) continue;
+        const PetscReal dx = all[2 * id] - all[2 * k], dy = all[2 * id + 1] - all[2 * k + 1];
+        if (dx * dx + dy * dy < rc * rc) { bc++; bs += k; bq += (PetscReal)k * k; }
+      }
+      if (bc != count[s] || bs != idsum[s] || bq != idsq[s]) bad++;
+    }
+    free(count); free(idsum); free(idsq);
+  }
+  ck_assert_msg(AllTrue(bad == 0), "neighbour sets differ from brute force for %" PetscInt_FMT " particles on some rank", bad);
+  free(all); free(x); free(v); free(rho); free(m); free(kind);
+  ck_assert(CellListDestroy(&cl) == 0);
+  ck_assert(HaloDestroy(&halo) == 0);
+  ck_assert(DecompDestroy(&dec) == 0);
+}
+END_TEST
+
+/* ---- simulations ---- */
+static void SmallDamBreak(const char *skin)
+{
+  PetscOptionsClearValue(NULL, "-sph_skin");
+  PetscOptionsSetValue(NULL, "-scene", "dambreak");
+  PetscOptionsSetValue(NULL, "-dambreak_width", "0.05");
+  PetscOptionsSetValue(NULL, "-tank_length", "0.1"); /* fluid fills half the tank: it straddles rank boundaries */
+  PetscOptionsSetValue(NULL, "-tank_height", "0.12");
+  PetscOptionsSetValue(NULL, "-sph_dx", "0.0025");
+  PetscOptionsSetValue(NULL, "-sph_tfinal", "10");
+  PetscOptionsSetValue(NULL, "-sph_skin", skin);
+}
+
+/* Gathers (gid, x, y) of every particle to rank 0 of comm, sorted by gid. Returns the count on rank 0. */
+static PetscInt GatherById(Sim *sim, PetscReal **out)
+{
+  SimParticles P;
+  PetscMPIInt  size, rank, mine, *cnt = NULL, *dsp = NULL;
+  PetscReal   *buf, *g = NULL;
+  PetscInt     N = sim->nfluid + sim->nbound;
+
+  MPI_Comm_size(sim->comm, &size);
+  MPI_Comm_rank(sim->comm, &rank);
+  SimGetParticles(sim, &P);
+  buf = malloc(sizeof(PetscReal) * 3 * (P.n + 1));
+  for (PetscInt p = 0; p < P.n; p++) { buf[3 * p] = (PetscReal)P.gid[p]; buf[3 * p + 1] = P.x[2 * p]; buf[3 * p + 2] = P.x[2 * p + 1]; }
+  mine = (PetscMPIInt)(3 * P.n);
+  SimRestoreParticles(sim, &P);
+  if (!rank) { cnt = malloc(sizeof(PetscMPIInt) * size); dsp = malloc(sizeof(PetscMPIInt) * size); g = malloc(sizeof(PetscReal) * 3 * N); }
+  MPI_Gather(&mine, 1, MPI_INT, cnt, 1, MPI_INT, 0, sim->comm);
+  if (!rank) { dsp[0] = 0; for (int r = 1; r < size; r++) dsp[r] = dsp[r - 1] + cnt[r - 1]; }
+  MPI_Gatherv(buf, mine, MPIU_REAL, g, cnt, dsp, MPIU_REAL, 0, sim->comm);
+  free(buf); free(cnt); free(dsp);
+  if (rank) { *out = NULL; return 0; }
+  /* place by id: ids are 0..N-1 exactly when the set is intact; -1 marks a hole */
+  PetscReal *s = malloc(sizeof(PetscReal) * 3 * N);
+  for (PetscInt k = 0; k < 3 * N; k++) s[k] = -1;
+  for (PetscInt k = 0; k < N; k++) {
+    const PetscInt id = (PetscInt)g[3 * k];
+    if (id < 0 || id >= N || s[3 * id] >= 0) { s[0] = -2; break; } /* out of range or duplicate */
+    s[3 * id] = g[3 * k]; s[3 * id + 1] = g[3 * k + 1]; s[3 * id + 2] = g[3 * k + 2];
+  }
+  free(g);
+  *out = s;
+  return N;
+}
+
+START_TEST(migration_conserves_particles)
+{
+  Sim       *sim;
+  PetscReal *s;
+  PetscInt   N0, nbad = 0;
+  PetscMPIInt rank;
+
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  SmallDamBreak("0.02"); /* a thin skin forces frequent migrations */
+  ck_assert(SimCreate(PETSC_COMM_WORLD, &sim) == 0);
+  N0 = sim->nfluid + sim->nbound;
+  const PetscReal mass0 = sim->mass;
+  for (int k = 0; k < 200; k++) ck_assert(SimStep(sim) == 0); /* SimStep itself errors if a migration changes the invariants */
+  ck_assert_msg(AllTrue(sim->nmigrate >= 5), "only %" PetscInt_FMT " migrations in 200 steps: the test did not exercise migration", sim->nmigrate);
+  GatherById(sim, &s);
+  if (!rank) {
+    for (PetscInt k = 0; k < N0; k++) if (s[3 * k] != (PetscReal)k) nbad++;
+    free(s);
+  }
+  ck_assert_msg(AllTrue(nbad == 0), "%" PetscInt_FMT " global ids missing or duplicated after 200 steps", nbad);
+  ck_assert(AllTrue(sim->nfluid + sim->nbound == N0 && sim->mass == mass0));
+  ck_assert(SimDestroy(&sim) == 0);
+}
+END_TEST
+
+START_TEST(rank_independence)
+{
+  Sim        *sim, *ref = NULL;
+  PetscReal  *s = NULL, *r = NULL, maxd = 0, L;
+  PetscMPIInt rank;
+  PetscInt    N = 0;
+
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  SmallDamBreak("0.02"); /* migrations reorder particles, so sums are taken in another order than on one rank */
+  if (!rank) { /* the one-rank reference, run by rank 0 alone */
+    ck_assert(SimCreate(PETSC_COMM_SELF, &ref) == 0);
+    for (int k = 0; k < 100; k++) ck_assert(SimStep(ref) == 0); /* 100 steps as specified; round-off shows from about 300 */
+    GatherById(ref, &r);
+  }
+  ck_assert(SimCreate(PETSC_COMM_WORLD, &sim) == 0);
+  for (int k = 0; k < 100; k++) ck_assert(SimStep(sim) == 0);
+  N = GatherById(sim, &s);
+  L = sim->scene.hi[0] - sim->scene.lo[0];
+  if (!rank) {
+    for (PetscInt k = 0; k < N; k++) {
+      maxd = PetscMax(maxd, PetscAbsReal(s[3 * k + 1] - r[3 * k + 1]));
+      maxd = PetscMax(maxd, PetscAbsReal(s[3 * k + 2] - r[3 * k + 2]));
+    }
+    PetscPrintf(PETSC_COMM_SELF, "rank independence (%d x %d ranks): max |x_P - x_1| / L = %.3e after 100 steps (t = %g s, %d migrations)\n", (int)sim->dec.pm, (int)sim->dec.pn, (double)(maxd / L), (double)sim->t, (int)sim->nmigrate);
+    free(s); free(r);
+    ck_assert(SimDestroy(&ref) == 0);
+  }
+  ck_assert_msg(AllTrue(maxd <= 1e-10 * L), "positions differ by %g of the tank length", (double)(maxd / L));
+  ck_assert(SimDestroy(&sim) == 0);
+}
+END_TEST
+
+int main(int argc, char **argv)
+{
+  Suite      *su = suite_create("parallel");
+  TCase      *tc = tcase_create("core");
+  SRunner    *sr;
+  int         nf;
+  PetscMPIInt rank;
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  tcase_add_test(tc, neighbours_match_brute_force);
+  tcase_add_test(tc, migration_conserves_particles);
+  tcase_add_test(tc, rank_independence);
+  suite_add_tcase(su, tc);
+  sr = srunner_create(su);
+  srunner_set_fork_status(sr, CK_NOFORK); /* never fork after MPI_Init */
+  srunner_run_all(sr, rank ? CK_SILENT : CK_NORMAL);
+  nf = srunner_ntests_failed(sr);
+  srunner_free(sr);
+  PetscCall(PetscFinalize());
+  return nf ? EXIT_FAILURE : EXIT_SUCCESS;
+}

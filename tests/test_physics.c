@@ -1,0 +1,142 @@
+/* Unit tests of the pure physics: kernel (eq. 6), equation of state (eq. 5), predictor-corrector (eqs. 7-10). */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+#include "sph_kernel.h"
+#include "sph_eos.h"
+#include "sph_integrator.h"
+
+static double LatticeSum(double hc)
+{
+  double s = 0;
+  for (int i = -8; i <= 8; i++)
+    for (int j = -8; j <= 8; j++) s += sph_kernel_w(sqrt((double)(i * i + j * j)), hc);
+  return s;
+}
+
+/* The lattice sum of W dx^2 approximates the kernel's integral, 1. On a square lattice it stays within 1e-3 for
+   h/dx in [1.2, 1.35] and peaks at 1.0034 near h/dx = 1.5 (a property of the cubic spline, not of the code), so
+   the bound widens there; the integral itself (a fine lattice, h/dx = 12) is 1 to 1e-6. */
+START_TEST(kernel_normalisation)
+{
+  for (double hc = 1.2; hc <= 1.5001; hc += 0.05) {
+    const double s = LatticeSum(hc), tol = hc <= 1.3501 ? 1e-3 : 4e-3;
+    ck_assert_msg(fabs(s - 1.0) < tol, "h/dx = %g: lattice sum %.6f", hc, s);
+  }
+  {
+    double s = 0;
+    for (int i = -30; i <= 30; i++)
+      for (int j = -30; j <= 30; j++) s += sph_kernel_w(sqrt((double)(i * i + j * j)), 12.0);
+    ck_assert_msg(fabs(s - 1.0) < 1e-6, "integral of W: %.9f", s);
+  }
+}
+END_TEST
+
+START_TEST(kernel_gradient_matches_fd)
+{
+  const double h = 0.7, e = 1e-6;
+  for (double r = 0.01; r < 2.0 * h; r += 0.013) {
+    const double fd = (sph_kernel_w(r + e, h) - sph_kernel_w(r - e, h)) / (2 * e);
+    ck_assert_msg(fabs(fd - sph_kernel_dwdr(r, h)) < 1e-6 * sph_kernel_sigma(h), "r = %g: dW/dr %g vs FD %g", r, sph_kernel_dwdr(r, h), fd);
+    ck_assert_msg(fabs(sph_kernel_f(r, h) * r - sph_kernel_dwdr(r, h)) < 1e-12 * sph_kernel_sigma(h), "F(r) r != dW/dr at r = %g", r);
+  }
+}
+END_TEST
+
+START_TEST(kernel_support)
+{
+  const double h = 0.3;
+  ck_assert(sph_kernel_w(2 * h * (1 - 1e-9), h) > 0);
+  ck_assert(sph_kernel_w(2 * h, h) == 0.0 && sph_kernel_w(2.5 * h, h) == 0.0);
+  ck_assert(sph_kernel_dwdr(2 * h, h) == 0.0 && sph_kernel_f(3 * h, h) == 0.0);
+  /* continuous at r = h */
+  ck_assert(fabs(sph_kernel_w(h * (1 - 1e-12), h) - sph_kernel_w(h * (1 + 1e-12), h)) < 1e-9);
+  ck_assert(isfinite(sph_kernel_f(0.0, h)));
+}
+END_TEST
+
+START_TEST(eos_round_trip_and_sound_speed)
+{
+  const double rho0 = 1000, g = 9.81, H = 0.4, gamma = 7, B = sph_eos_tait_b(200, rho0, g, H, gamma);
+  ck_assert(fabs(B - 200 * rho0 * g * H / 7) < 1e-9 * B);
+  ck_assert(fabs(sph_eos_pressure(rho0, rho0, B, gamma)) < 1e-9);
+  for (double p = -0.5 * B; p < 5 * B; p += 0.37 * B) {
+    const double rho = sph_eos_density(p, rho0, B, gamma);
+    ck_assert_msg(fabs(sph_eos_pressure(rho, rho0, B, gamma) - p) < 1e-9 * B, "round trip at p = %g", p);
+    /* gamma = 7 takes the fast integer-power branch; 7 + 1e-12 the pow() branch: they must agree */
+    ck_assert(fabs(sph_eos_pressure(rho, rho0, B, gamma) - sph_eos_pressure(rho, rho0, B, 7.0 + 1e-12)) < 1e-6 * B);
+  }
+  /* c0 = sqrt(200 g H) by construction, and c = sqrt(dp/drho) */
+  ck_assert(fabs(sph_eos_sound_speed(rho0, rho0, B, gamma) - sqrt(200 * g * H)) < 1e-9);
+  {
+    const double rho = 1013, e = 1e-4;
+    const double dpdrho = (sph_eos_pressure(rho + e, rho0, B, gamma) - sph_eos_pressure(rho - e, rho0, B, gamma)) / (2 * e);
+    ck_assert(fabs(sqrt(dpdrho) - sph_eos_sound_speed(rho, rho0, B, gamma)) < 1e-6 * sqrt(dpdrho));
+  }
+}
+END_TEST
+
+/* dv/dt = -gamma v + F(t), F = cos t, v(0) = 1: exact v = C e^{-gamma t} + (gamma cos t + sin t)/(1 + gamma^2). */
+static double Exact(double gamma, double t) { return (1.0 - gamma / (1 + gamma * gamma)) * exp(-gamma * t) + (gamma * cos(t) + sin(t)) / (1 + gamma * gamma); }
+
+static double Integrate(double gamma, double T, int n)
+{
+  const double dt = T / n;
+  double       v  = 1.0, t = 0.0;
+  for (int k = 0; k < n; k++) {
+    /* F depends on t only, so the predictor (eq. 8) does not feed the corrector here; see the nonlinear case */
+    const double vc = sph_pc_half(v, cos(t + 0.5 * dt), gamma, dt); /* corrector, eq. 9 with F^{n+1/2} */
+    v               = sph_pc_final(vc, v);                        /* eq. 10 */
+    t += dt;
+  }
+  return v;
+}
+
+/* A force that depends on the state: dv/dt = -v^2 (v(0) = 1, exact 1/(1+t)), predictor feeding the corrector. */
+static double IntegrateNonlinear(double T, int n)
+{
+  const double dt = T / n;
+  double       v  = 1.0;
+  for (int k = 0; k < n; k++) {
+    const double vp = sph_pc_half(v, -v * v, 0.0, dt);
+    const double vc = sph_pc_half(v, -vp * vp, 0.0, dt);
+    v               = sph_pc_final(vc, v);
+  }
+  return v;
+}
+
+START_TEST(predictor_corrector_second_order)
+{
+  const double gammas[] = {0.0, 0.5, 3.0}, T = 2.0;
+  for (int gi = 0; gi < 3; gi++) {
+    const double g  = gammas[gi];
+    const double e1 = fabs(Integrate(g, T, 50) - Exact(g, T)), e2 = fabs(Integrate(g, T, 100) - Exact(g, T)), e3 = fabs(Integrate(g, T, 200) - Exact(g, T));
+    ck_assert_msg(e3 < 1e-4, "gamma %g: error %g at 200 steps", g, e3);
+    ck_assert_msg(log2(e1 / e2) > 1.8 && log2(e2 / e3) > 1.8, "gamma %g: orders %g %g", g, log2(e1 / e2), log2(e2 / e3));
+  }
+  {
+    const double e1 = fabs(IntegrateNonlinear(T, 50) - 1 / (1 + T)), e2 = fabs(IntegrateNonlinear(T, 100) - 1 / (1 + T)), e3 = fabs(IntegrateNonlinear(T, 200) - 1 / (1 + T));
+    ck_assert_msg(log2(e1 / e2) > 1.8 && log2(e2 / e3) > 1.8, "nonlinear: orders %g %g", log2(e1 / e2), log2(e2 / e3));
+  }
+}
+END_TEST
+
+int main(void)
+{
+  Suite   *s  = suite_create("physics");
+  TCase   *tc = tcase_create("core");
+  SRunner *sr;
+  int      nf;
+
+  tcase_add_test(tc, kernel_normalisation);
+  tcase_add_test(tc, kernel_gradient_matches_fd);
+  tcase_add_test(tc, kernel_support);
+  tcase_add_test(tc, eos_round_trip_and_sound_speed);
+  tcase_add_test(tc, predictor_corrector_second_order);
+  suite_add_tcase(s, tc);
+  sr = srunner_create(s);
+  srunner_run_all(sr, CK_NORMAL);
+  nf = srunner_ntests_failed(sr);
+  srunner_free(sr);
+  return nf ? EXIT_FAILURE : EXIT_SUCCESS;
+}
