@@ -17,7 +17,10 @@ typedef struct {
   PetscReal   box[9][4];          /* owned box of self (k = 4) and each neighbour: xlo, xhi, ylo, yhi */
 } Decomp;
 
-PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, Decomp *dec);
+/* Cells per direction for the extent and the minimum cell width. */
+PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, PetscInt *M, PetscInt *N);
+/* wx[M], wy[N]: work per cell column and row (same on every rank) to balance the cuts; NULL: PETSc's even cuts. */
+PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec);
 PetscErrorCode DecompDestroy(Decomp *dec);
 PetscMPIInt    DecompOwner(const Decomp *dec, PetscReal x, PetscReal y);
 

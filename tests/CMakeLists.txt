@@ -46,15 +46,15 @@ add_test(NAME still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_still.
 set_tests_properties(still_np2 PROPERTIES LABELS validation FIXTURES_SETUP still TIMEOUT 600)
 set_tests_properties(still_check PROPERTIES LABELS validation FIXTURES_REQUIRED still TIMEOUT 120)
 
-# Dam break against Martin & Moyce at a/dx = 20 and 40, no leaks through the walls.
-set(DX_a20 0.0028575)
+# Dam break against Martin & Moyce at a/dx = 40 and 80, no leaks through the walls.
 set(DX_a40 0.00142875)
-foreach(res 20 40)
+set(DX_a80 0.000714375)
+foreach(res 40 80)
   add_test(NAME dambreak_a${res}_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
            ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts
            -sph_dx ${DX_a${res}} -sph_tfinal 0.15 -output_interval 0.05 -output_dir ${RUNDIR}/dambreak_a${res} -quiet)
   set_tests_properties(dambreak_a${res}_np2 PROPERTIES LABELS validation FIXTURES_SETUP "db${res}" TIMEOUT 1200)
 endforeach()
-add_test(NAME dambreak_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_a20 ${RUNDIR}/dambreak_a40
+add_test(NAME dambreak_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_a40 ${RUNDIR}/dambreak_a80
          --reference ${CMAKE_CURRENT_SOURCE_DIR}/data/martin_moyce_1952_n2_a2.25in.csv)
-set_tests_properties(dambreak_check PROPERTIES LABELS validation FIXTURES_REQUIRED "db20;db40" TIMEOUT 120)
+set_tests_properties(dambreak_check PROPERTIES LABELS validation FIXTURES_REQUIRED "db40;db80" TIMEOUT 120)

@@ -41,7 +41,7 @@ START_TEST(neighbours_match_brute_force)
   PetscInt       *kind, n = 0, bad = 0;
 
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, &dec) == 0);
+  ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, NULL, NULL, &dec) == 0);
   ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
   ck_assert(CellListCreate(&dec, &cl) == 0);
   /* the same global set on every rank: random points, points exactly on every rank-box corner, and points up to

@@ -21,6 +21,27 @@ PetscErrorCode SimRegisterEvents(void)
   PetscFunctionReturn(0);
 }
 
+/* ---- work histogram: a first pass of the builder counts particles per cell column and row ---- */
+typedef struct {
+  PetscReal  lo[2], w[2];
+  PetscInt   M, N;
+  PetscReal *wx, *wy;
+} WorkSink;
+
+static PetscErrorCode WorkEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscReal rho)
+{
+  WorkSink       *s = (WorkSink *)sink->ctx;
+  const PetscReal wt = kind == SPH_KIND_FLUID ? 1.0 : 0.25; /* boundary-boundary pairs are skipped: cheaper */
+  const PetscInt  i = (PetscInt)PetscMax(0, PetscMin(s->M - 1, PetscFloorReal((x - s->lo[0]) / s->w[0])));
+  const PetscInt  j = (PetscInt)PetscMax(0, PetscMin(s->N - 1, PetscFloorReal((y - s->lo[1]) / s->w[1])));
+
+  PetscFunctionBeginUser;
+  (void)rho;
+  s->wx[i] += wt;
+  s->wy[j] += wt;
+  PetscFunctionReturn(0);
+}
+
 /* ---- laying particles: every rank runs the builder and keeps what it owns; ids follow the builder's order ---- */
 typedef struct {
   const Decomp *dec;
@@ -221,8 +242,8 @@ static PetscErrorCode TimeStep(Sim *sim, PetscReal *dt)
   PetscFunctionReturn(0);
 }
 
-/* Half step q = q0 + dt/2 rate for every owned particle (eqs. 8 and 9, gamma = 0); fixed boundaries keep x and v. */
-static PetscErrorCode HalfStep(Sim *sim, PetscReal dt)
+/* Corrector, eq. 9 with gamma = 0: q^{n+1/2} = q^n + dt/2 rate^{n+1/2}; fixed boundaries keep x and v. */
+static PetscErrorCode Corrector(Sim *sim, PetscReal dt)
 {
   SimParticles    P;
   const CellList *cl = &sim->cl;
@@ -261,7 +282,7 @@ PetscErrorCode SimStep(Sim *sim)
   PetscCall(PetscArraycpy(sim->v0, P.v, 2 * P.n));
   PetscCall(PetscArraycpy(sim->rho0, P.rho, P.n));
   PetscCall(SimRestoreParticles(sim, &P));
-  /* predictor: x^{n+1/2} = x^n + dt/2 v^n, but v^{n+1/2} must use the old v: compute velocity after position */
+  /* predictor, eq. 8: every stage-n+1/2 value from stage-n rates (x moves with v^n) */
   {
     const CellList *cl = &sim->cl;
     PetscCall(SimGetParticles(sim, &P));
@@ -281,7 +302,7 @@ PetscErrorCode SimStep(Sim *sim)
   PetscCall(Evaluate(sim));
   sim->t -= 0.5 * dt;
   PetscCall(PetscLogEventBegin(EV_Integrate, 0, 0, 0, 0));
-  PetscCall(HalfStep(sim, dt)); /* corrector, eq. 9 */
+  PetscCall(Corrector(sim, dt)); /* eq. 9 */
   PetscCall(SimGetParticles(sim, &P));
   for (PetscInt p = 0; p < P.n; p++) { /* eq. 10 */
     P.rho[p] = sph_pc_final(P.rho[p], sim->rho0[p]);
@@ -320,7 +341,20 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   /* cells 2h + skin wide; a particle may drift skin/2 before its rank must hand it over */
   cellw             = 2.0 * sim->par.h * (1.0 + sim->par.skin);
   sim->migrate_dist = 0.5 * (cellw - 2.0 * sim->par.h);
-  PetscCall(DecompCreate(comm, sim->scene.lo, sim->scene.hi, cellw, &sim->dec));
+  {
+    WorkSink ws;
+    PetscCall(DecompGridSize(sim->scene.lo, sim->scene.hi, cellw, &ws.M, &ws.N));
+    PetscCheck(ws.M >= 1 && ws.N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene %s is smaller than one cell of 2h(1 + skin) = %g m", sim->scene.name, (double)cellw);
+    for (int d = 0; d < 2; d++) ws.lo[d] = sim->scene.lo[d];
+    ws.w[0] = (sim->scene.hi[0] - sim->scene.lo[0]) / ws.M;
+    ws.w[1] = (sim->scene.hi[1] - sim->scene.lo[1]) / ws.N;
+    PetscCall(PetscCalloc2(ws.M, &ws.wx, ws.N, &ws.wy));
+    sink.emit = WorkEmit;
+    sink.ctx  = &ws;
+    PetscCall(sim->scene.lay(&sim->scene, &sim->par, &sink));
+    PetscCall(DecompCreate(comm, sim->scene.lo, sim->scene.hi, cellw, ws.wx, ws.wy, &sim->dec));
+    PetscCall(PetscFree2(ws.wx, ws.wy));
+  }
   PetscCall(HaloCreate(comm, 2.0 * sim->par.h + sim->migrate_dist, &sim->halo));
   PetscCall(CellListCreate(&sim->dec, &sim->cl));
 

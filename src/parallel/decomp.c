@@ -1,8 +1,36 @@
 /* Decomposition: a DMDA is only the logical cell grid; it decides which rank owns which block of cells. */
 #include "sph_parallel.h"
 
-PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, Decomp *dec)
+/* Splits n cells into p consecutive ranges of nearly equal weight, each at least one cell: counts[] gets the sizes. */
+static void BalanceRanges(const PetscReal *w, PetscInt n, PetscInt p, PetscInt *counts)
 {
+  PetscReal total = 0, acc = 0;
+  PetscInt  start = 0;
+  for (PetscInt i = 0; i < n; i++) total += w[i];
+  for (PetscInt r = 0; r < p; r++) {
+    PetscInt end = start + 1;
+    if (r == p - 1) end = n;
+    else {
+      const PetscReal target = total * (r + 1) / p;
+      acc += w[start];
+      while (end < n - (p - 1 - r) && acc + 0.5 * w[end] < target) acc += w[end++];
+    }
+    counts[r] = end - start;
+    start     = end;
+  }
+}
+
+PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, PetscInt *M, PetscInt *N)
+{
+  PetscFunctionBeginUser;
+  *M = (PetscInt)PetscFloorReal((hi[0] - lo[0]) / minwidth);
+  *N = (PetscInt)PetscFloorReal((hi[1] - lo[1]) / minwidth);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec)
+{
+  PetscInt *lxw = NULL, *lyw = NULL;
   const PetscInt    *lx, *ly;
   const PetscMPIInt *nb;
   PetscMPIInt        rank;
@@ -11,8 +39,7 @@ PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscRea
   PetscCall(PetscMemzero(dec, sizeof(*dec)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   for (int d = 0; d < 2; d++) PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d, (double)lo[d], (double)hi[d]);
-  dec->M = (PetscInt)PetscFloorReal((hi[0] - lo[0]) / minwidth);
-  dec->N = (PetscInt)PetscFloorReal((hi[1] - lo[1]) / minwidth);
+  PetscCall(DecompGridSize(lo, hi, minwidth, &dec->M, &dec->N));
   PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)minwidth);
   for (int d = 0; d < 2; d++) dec->lo[d] = lo[d];
   dec->w[0] = (hi[0] - lo[0]) / dec->M;
@@ -20,6 +47,17 @@ PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscRea
   /* stencil width 1 and a box stencil give the 8 neighbour ranks; DMDA needs at least one cell per rank */
   PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &dec->da));
   PetscCall(DMSetUp(dec->da));
+  if (wx && wy) {
+    /* keep PETSc's rank grid, but cut it where the work (particles per column and row) is balanced */
+    PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+    PetscCall(PetscMalloc2(dec->pm, &lxw, dec->pn, &lyw));
+    BalanceRanges(wx, dec->M, dec->pm, lxw);
+    BalanceRanges(wy, dec->N, dec->pn, lyw);
+    PetscCall(DMDestroy(&dec->da));
+    PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm, dec->pn, 1, 1, lxw, lyw, &dec->da));
+    PetscCall(DMSetUp(dec->da));
+    PetscCall(PetscFree2(lxw, lyw));
+  }
   PetscCall(DMDAGetCorners(dec->da, &dec->xs, &dec->ys, NULL, &dec->xm, &dec->ym, NULL));
   PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
   PetscCall(DMDAGetOwnershipRanges(dec->da, &lx, &ly, NULL));
