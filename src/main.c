@@ -6,11 +6,13 @@ static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Parti
 
 int main(int argc, char **argv)
 {
-  Sim *sim = NULL;
+  Sim      *sim = NULL;
+  PetscBool has_help;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(PetscOptionsHasHelp(NULL, &has_help));
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
-  PetscCall(SimRun(sim));
+  if (!has_help) PetscCall(SimRun(sim));
   PetscCall(SimDestroy(&sim));
   PetscCall(PetscFinalize());
   return 0;

@@ -40,6 +40,11 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCall(PetscOptionsReal("-output_diag_interval", "Simulated time between diagnostics.csv rows (s); default: the snapshot interval, or tfinal/100", "", par->diag_interval, &par->diag_interval, NULL));
   PetscCall(PetscOptionsBool("-quiet", "Silence the progress line", "", par->quiet, &par->quiet, NULL));
   PetscOptionsEnd();
+  {
+    PetscBool help = PETSC_FALSE;
+    PetscCall(PetscOptionsHasHelp(NULL, &help));
+    if (help && par->dx <= 0) par->dx = 0.01; /* -help lists every option: let the scene options be read too */
+  }
   PetscCheck(par->dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_dx %g must be > 0 (particle spacing in m)", (double)par->dx);
   PetscCheck(par->hcoef >= 0.8 && par->hcoef <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_hcoef %g must be in [0.8, 2] (usual 1.2-1.3)", (double)par->hcoef);
   PetscCheck(par->skin >= 0.0 && par->skin <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_skin %g must be in [0, 2]", (double)par->skin);
