@@ -179,7 +179,15 @@ START_TEST(migration_conserves_particles)
     free(s);
   }
   ck_assert_msg(AllTrue(nbad == 0), "%" PetscInt_FMT " global ids missing or duplicated after 200 steps", nbad);
-  ck_assert(AllTrue(sim->nfluid + sim->nbound == N0 && sim->mass == mass0));
+  { /* recount from the particles themselves */
+    SimParticles P;
+    PetscReal    lm[2] = {0, 0}, gm[2];
+    SimGetParticles(sim, &P);
+    for (PetscInt p = 0; p < P.n; p++) { lm[0] += P.m[p]; lm[1] += 1; }
+    SimRestoreParticles(sim, &P);
+    MPI_Allreduce(lm, gm, 2, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD);
+    ck_assert_msg(AllTrue(gm[1] == (PetscReal)N0 && PetscAbsReal(gm[0] - mass0) <= 1e-12 * mass0), "count %g (was %" PetscInt_FMT "), mass %.17g (was %.17g)", (double)gm[1], N0, (double)gm[0], (double)mass0);
+  }
   ck_assert(SimDestroy(&sim) == 0);
 }
 END_TEST
