@@ -63,10 +63,14 @@ START_TEST(neighbours_match_brute_force)
     if (DecompOwner(&dec, all[2 * p], all[2 * p + 1]) != rank) continue;
     x[2 * n] = all[2 * p]; x[2 * n + 1] = all[2 * p + 1]; rho[n] = 1000; m[n] = (PetscReal)p; n++;
   }
-  /* drift every tenth owned particle by just under skin/2 along a diagonal, keeping the global copy in step */
-  for (PetscInt q = 0; q < n; q += 10) {
-    const PetscReal d = 0.49 * skin / PetscSqrtReal(2.0) * ((q / 10) % 2 ? 1 : -1);
-    x[2 * q] += d; x[2 * q + 1] += d;
+  /* push every owned particle near its box face out through that face by just under skin/2: the drift a
+     particle may have between migrations, where a neighbour search without the skin would miss pairs */
+  for (PetscInt q = 0; q < n; q++) {
+    const PetscReal *b = dec.box[4], d = 0.49 * skin;
+    if (x[2 * q] - b[0] < rc && dec.nb[3] >= 0) x[2 * q] = b[0] - d;
+    else if (b[1] - x[2 * q] < rc && dec.nb[5] >= 0) x[2 * q] = b[1] + d;
+    if (x[2 * q + 1] - b[2] < rc && dec.nb[1] >= 0) x[2 * q + 1] = b[2] - d;
+    else if (b[3] - x[2 * q + 1] < rc && dec.nb[7] >= 0) x[2 * q + 1] = b[3] + d;
   }
   /* brute force needs the drifted positions too: gather them */
   {
