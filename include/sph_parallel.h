@@ -24,6 +24,16 @@ PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscRea
 PetscErrorCode DecompDestroy(Decomp *dec);
 PetscMPIInt    DecompOwner(const Decomp *dec, PetscReal x, PetscReal y);
 
+/* floor(s) clamped to [0, n): the one cell-index rule of the decomposition, the work histogram and the cell list.
+   Clamping in floating point first avoids an overflowing cast; NaN goes to cell 0. */
+static inline PetscInt DecompCellIndex(PetscReal s, PetscInt n)
+{
+  const PetscReal c = PetscFloorReal(s);
+  if (!(c >= 0)) return 0;
+  if (c >= (PetscReal)n) return n - 1;
+  return (PetscInt)c;
+}
+
 /* What a ghost carries: everything the density and force sums read. */
 typedef struct {
   PetscReal x, y, vx, vy, rho, m;

@@ -32,8 +32,8 @@ static PetscErrorCode WorkEmit(ParticleSink *sink, PetscReal x, PetscReal y, Pet
 {
   WorkSink       *s = (WorkSink *)sink->ctx;
   const PetscReal wt = kind == SPH_KIND_FLUID ? 1.0 : 0.25; /* boundary-boundary pairs are skipped: cheaper */
-  const PetscInt  i = (PetscInt)PetscMax(0, PetscMin(s->M - 1, PetscFloorReal((x - s->lo[0]) / s->w[0])));
-  const PetscInt  j = (PetscInt)PetscMax(0, PetscMin(s->N - 1, PetscFloorReal((y - s->lo[1]) / s->w[1])));
+  const PetscInt  i  = DecompCellIndex((x - s->lo[0]) / s->w[0], s->M);
+  const PetscInt  j  = DecompCellIndex((y - s->lo[1]) / s->w[1], s->N);
 
   PetscFunctionBeginUser;
   (void)rho;
@@ -208,11 +208,13 @@ static PetscErrorCode Evaluate(Sim *sim)
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCall(PetscLogEventBegin(EV_Rates, 0, 0, 0, 0));
   PetscCall(SPHComputeRates(&sim->cl, &sim->par));
-  for (PetscInt s = 0; s < sim->cl.n; s++)
+  for (PetscInt q = 0; q < sim->cl.nowned; q++) { /* ghosts' rates are never used */
+    const PetscInt s = sim->cl.slot[q];
     if (sim->cl.kind[s] == SPH_KIND_FLUID) {
       sim->cl.ax[s] += f[0];
       sim->cl.ay[s] += f[1];
     }
+  }
   PetscCall(PetscLogEventEnd(EV_Rates, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -40,14 +40,6 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
   PetscFunctionReturn(0);
 }
 
-static inline PetscInt LocalCell(PetscReal s, PetscInt first, PetscInt n)
-{
-  const PetscReal c = PetscFloorReal(s) - (PetscReal)first + 1.0;
-  if (!(c >= 0)) return 0;
-  if (c >= (PetscReal)n) return n - 1;
-  return (PetscInt)c;
-}
-
 PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscReal *v, const PetscReal *rho, const PetscReal *m, const PetscInt *kind, const Halo *halo)
 {
   const PetscInt     ng = halo->nghost, ntot = n + ng, ncell = cl->gx * cl->gy;
@@ -62,7 +54,7 @@ PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const 
   for (PetscInt c = 0; c < ncell; c++) cl->nown[c] = 0;
   for (PetscInt q = 0; q < ntot; q++) {
     const PetscReal px = q < n ? x[2 * q] : g[q - n].x, py = q < n ? x[2 * q + 1] : g[q - n].y;
-    const PetscInt  c  = LocalCell((px - dec->lo[0]) * iw0, dec->xs, cl->gx) + cl->gx * LocalCell((py - dec->lo[1]) * iw1, dec->ys, cl->gy);
+    const PetscInt  c  = DecompCellIndex((px - dec->lo[0]) * iw0 - dec->xs + 1, cl->gx) + cl->gx * DecompCellIndex((py - dec->lo[1]) * iw1 - dec->ys + 1, cl->gy);
     cl->cell[q] = c;
     cl->start[c + 1]++;
     if (q < n) cl->nown[c]++;

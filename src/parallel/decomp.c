@@ -100,20 +100,10 @@ static PetscInt FindRange(const PetscInt *starts, PetscInt n, PetscInt c)
   return a;
 }
 
-/* Cell index along one axis, clamped to [0, n): particles outside the grid (or NaN) go to the edge cells.
-   Clamping in floating point first avoids an overflowing cast. */
-static PetscInt ClampedCell(PetscReal s, PetscInt n)
-{
-  const PetscReal c = PetscFloorReal(s);
-  if (!(c >= 0)) return 0;
-  if (c >= (PetscReal)n) return n - 1;
-  return (PetscInt)c;
-}
-
 /* Half-open cells (floor) give each particle exactly one owner. */
 PetscMPIInt DecompOwner(const Decomp *dec, PetscReal x, PetscReal y)
 {
-  const PetscInt ci = ClampedCell((x - dec->lo[0]) / dec->w[0], dec->M);
-  const PetscInt cj = ClampedCell((y - dec->lo[1]) / dec->w[1], dec->N);
+  const PetscInt ci = DecompCellIndex((x - dec->lo[0]) / dec->w[0], dec->M);
+  const PetscInt cj = DecompCellIndex((y - dec->lo[1]) / dec->w[1], dec->N);
   return (PetscMPIInt)(FindRange(dec->cx, dec->pm, ci) + dec->pm * FindRange(dec->cy, dec->pn, cj));
 }
