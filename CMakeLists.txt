@@ -32,6 +32,7 @@ add_library(sphcore STATIC
   src/scenes/flume.c
   src/scenes/wavemaker.c
   src/scenes/solid.c
+  src/scenes/packing.c
   src/io/probes.c
   src/io/snapshot.c
   src/io/output.c

@@ -16,9 +16,10 @@ typedef struct {
   PetscReal g;          /* gravity magnitude, m/s^2 */
   PetscReal B, c0;      /* derived once the scene gives H */
   PetscReal alpha, beta;/* Monaghan artificial viscosity; both zero: the term is not computed */
+  PetscReal visc_boundary; /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
   PetscReal delta;      /* density diffusion (Molteni & Colagrossi); 0: off, the seed's scheme */
-  PetscBool delta_hydrostatic;
-  PetscBool kgc;        /* kernel gradient correction in the momentum equation (Bonet & Lok); off: the seed */ /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */
+  PetscBool delta_hydrostatic; /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */
+  PetscBool kgc;        /* kernel gradient correction in the momentum equation (Bonet & Lok); off: the seed */
   /* boundaries */
   PetscInt  wall_rows;  /* rows of fixed boundary particles */
   PetscBool boundary_clamp; /* boundary density never below rho0 (DualSPHysics; off: the seed's scheme) */

@@ -25,6 +25,11 @@ foreach(np 1 2 3 4)
   set_tests_properties(parallel_np${np} PROPERTIES LABELS quick ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
+add_executable(test_packing test_packing.c)
+target_link_libraries(test_packing PRIVATE sphcore PkgConfig::CHECK)
+add_test(NAME packing COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} $<TARGET_FILE:test_packing>)
+set_tests_properties(packing PROPERTIES LABELS quick TIMEOUT 60)
+
 add_executable(test_snapshot test_snapshot.c)
 target_link_libraries(test_snapshot PRIVATE sphcore)
 foreach(np 1 3)
@@ -82,11 +87,15 @@ set(FLUME_STILL -scene flume -tank_length 1.0 -tank_height 0.3 -tank_depth 0.2 -
     -beach_toe 0.8 -beach_cot 2 -obstacle_rect 0.2,0,0.4,0.08 -obstacle_poly1 0.5,0.05,0.62,0.05,0.56,0.13
     -gauge_x 0.1,0.7 -probe_xy 0.1,0.05 -quiet)
 add_test(NAME flume_still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
-         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${FLUME_STILL} -sph_tfinal 2.0 -measure_interval 0.01 -output_dir ${RUNDIR}/flume_still)
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${FLUME_STILL} -sph_tfinal 2.0 -measure_interval 0.01 -output_interval 1 -output_dir ${RUNDIR}/flume_still)
 add_test(NAME flume_still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNDIR}/flume_still
          --depth 0.2 --rect 0.2,0,0.4,0.08 --wall-depth 0.1)
 set_tests_properties(flume_still_np2 PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP flst TIMEOUT 600)
 set_tests_properties(flume_still_check PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120)
+# The 1:2 beach holds the still water as close as the flat bed does (the packing at lay time closes the staircase gap).
+add_test(NAME flume_still_gap COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_gap.py ${RUNDIR}/flume_still
+         --toe 0.8 --cot 2 --dx 0.01 --depth 0.2 --bed 0.02,0.18 --tol 0.1)
+set_tests_properties(flume_still_gap PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120)
 
 # The same measurements at 1 and 3 ranks with a moving piston, a beach and obstacles: equal to 1e-8 over 200 steps.
 set(FLUME_RANKS ${FLUME_STILL} -solitary_hd 0.2 -solitary_x 0.45 -wavemaker piston -wavemaker_period 0.8 -wavemaker_stroke 0.04 -wavemaker_ramp 0.01

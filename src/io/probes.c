@@ -179,7 +179,8 @@ PetscErrorCode ProbesSample(Sim *sim, Probes *pr)
     fflush(pr->ff);
   }
   if (pr->fr) {
-    const PetscReal R = rg[0] > -PETSC_MAX_REAL ? rg[0] - sc->still_level : NAN;
+    /* the top of the highest particle (centre + dx/2), so that still water reads 0 */
+    const PetscReal R = rg[0] > -PETSC_MAX_REAL ? rg[0] + 0.5 * sim->par.dx - sc->still_level : NAN;
     if (R > pr->runup_max) pr->runup_max = R;
     fprintf(pr->fr, "%.8e,%.10e,%.10e,%.10e\n", (double)sim->t, (double)R, (double)rg[1], (double)pr->runup_max);
     fflush(pr->fr);

@@ -9,7 +9,7 @@ typedef struct {
   const PetscReal *vx, *vy, *rho, *p, *m;
   const PetscInt  *kind;
   PetscReal       *drho, *ax, *ay, *mu;
-  PetscReal        h, eta2, alpha_c0, beta; /* viscosity: Pi = (-alpha c0 mu + beta mu^2) / rho_bar */
+  PetscReal        h, eta2, alpha_c0[2], beta[2]; /* viscosity: Pi = (-alpha c0 mu + beta mu^2) / rho_bar; [1] fluid-boundary */
   PetscReal        dcoef, hydro[2];        /* diffusion: 2 delta h c0; rho0/c0^2 (-f) for the hydrostatic part */
   const PetscReal *L;                      /* kernel gradient correction per slot (Lxx, Lxy, Lyy) */
 } RateCtx;
@@ -33,7 +33,10 @@ static inline __attribute__((always_inline)) void PairRates(RateCtx *c, PetscInt
   const PetscReal muij = c->h * vr / (r2 + c->eta2);
   PetscReal       P = c->p[i] / (ri * ri) + c->p[j] / (rj * rj);
 
-  if (visc && vr < 0) P += (-c->alpha_c0 * muij + c->beta * muij * muij) * 2.0 / (ri + rj);
+  if (visc && vr < 0) {
+    const int b = c->kind[i] != SPH_KIND_FLUID || c->kind[j] != SPH_KIND_FLUID;
+    P += (-c->alpha_c0[b] * muij + c->beta[b] * muij * muij) * 2.0 / (ri + rj);
+  }
   c->drho[i] += mj * vg;
   c->drho[j] += mi * vg;
   if (diff && c->kind[i] == SPH_KIND_FLUID && c->kind[j] == SPH_KIND_FLUID) {
@@ -147,8 +150,10 @@ PetscErrorCode SPHComputeRates(CellList *cl, const SPHParams *par, const PetscRe
   c.drho = cl->drho; c.ax = cl->ax; c.ay = cl->ay; c.mu = cl->mu;
   c.h        = par->h;
   c.eta2     = 0.01 * par->h * par->h;
-  c.alpha_c0 = par->alpha * par->c0;
-  c.beta     = par->beta;
+  c.alpha_c0[0] = par->alpha * par->c0;
+  c.beta[0]     = par->beta;
+  c.alpha_c0[1] = par->visc_boundary * c.alpha_c0[0];
+  c.beta[1]     = par->visc_boundary * par->beta;
   c.dcoef    = 2.0 * par->delta * par->h * par->c0;
   c.hydro[0] = -par->rho0 / (par->c0 * par->c0) * f[0];
   c.hydro[1] = -par->rho0 / (par->c0 * par->c0) * f[1];

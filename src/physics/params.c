@@ -13,6 +13,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->g               = 9.81;
   par->alpha           = 0.1;
   par->beta            = 0.0;
+  par->visc_boundary   = 1.0;
   par->delta           = 0.0;
   par->delta_hydrostatic = PETSC_TRUE;
   par->wall_rows       = 2;
@@ -35,6 +36,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCall(PetscOptionsReal("-sph_g", "Gravity (m/s^2)", "", par->g, &par->g, NULL));
   PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (1); alpha = beta = 0 skips the term", "", par->alpha, &par->alpha, NULL));
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (1)", "", par->beta, &par->beta, NULL));
+  PetscCall(PetscOptionsReal("-sph_visc_boundary", "Factor in [0, 1] on the artificial viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls, which stop the wall boundary layer damping waves", "", par->visc_boundary, &par->visc_boundary, NULL));
   PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)", "", par->delta, &par->delta, NULL));
   PetscCall(PetscOptionsBool("-sph_delta_hydrostatic", "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)", "", par->delta_hydrostatic, &par->delta_hydrostatic, NULL));
   PetscCall(PetscOptionsBool("-sph_kgc", "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme", "", par->kgc, &par->kgc, NULL));
@@ -61,6 +63,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCheck(par->bcoef > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_bcoef %g must be > 0", (double)par->bcoef);
   PetscCheck(par->g >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_g %g must be >= 0 m/s^2", (double)par->g);
   PetscCheck(par->alpha >= 0 && par->beta >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_alpha %g and -sph_beta %g must be >= 0", (double)par->alpha, (double)par->beta);
+  PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must be in [0, 1] (usual 0.1)", (double)par->delta);
   PetscCheck(par->wall_rows >= 1 && par->wall_rows <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_wall_rows %" PetscInt_FMT " must be in [1, 8]", par->wall_rows);
   PetscCheck(par->cfl > 0 && par->cfl <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)par->cfl);

@@ -2,6 +2,7 @@
    plane beach of any slope or an end wall at the right, an optional roof and obstacles anywhere. The water starts
    at rest, or carrying a solitary wave placed in the basin (the seed's Fig. 2). */
 #include "sph_flume.h"
+#include "sph_packing.h"
 #include "sph_waves.h"
 
 #define FLUME_MAX_SOLIDS 9 /* the beach and eight obstacles */
@@ -16,6 +17,7 @@ typedef struct {
   PetscInt     solid_body[FLUME_MAX_SOLIDS];
   PetscReal    sol_H, sol_x0;   /* solitary wave in the basin: height (m; 0 none) and crest position (m) */
   PetscInt     back_cols;       /* bed columns behind the paddle's rest position */
+  PetscInt     pack;            /* packing iterations against the solids; 0: lattice with half-spacing clearance */
   PetscReal    dx;
 } FlumeCtx;
 
@@ -31,12 +33,20 @@ static void FlumeInitialVelocity(Scene *scene, const SPHParams *par, PetscReal x
   sph_solitary_velocity(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
 }
 
-/* Fluid may sit only half a spacing or more outside every solid (the first boundary row is half a spacing in). */
+/* Signed distance to the nearest solid (beach, obstacles): positive in the fluid. */
+static PetscReal FlumeClearance(void *ctx, PetscReal x, PetscReal y)
+{
+  const FlumeCtx *c = (const FlumeCtx *)ctx;
+  PetscReal       d = PETSC_MAX_REAL;
+  for (PetscInt s = 0; s < c->nsolid; s++) d = PetscMin(d, sph_polygon_signed_distance(&c->solid[s], x, y));
+  return d;
+}
+
+/* Fluid sits half a spacing or more outside every solid (the first boundary row is half a spacing in); with
+   packing, every lattice point outside is kept, so the fluid has the area it should, and the packing spreads it. */
 static PetscBool FlumeClear(const FlumeCtx *c, const SPHParams *par, PetscReal x, PetscReal y)
 {
-  for (PetscInt s = 0; s < c->nsolid; s++)
-    if (sph_polygon_signed_distance(&c->solid[s], x, y) < 0.5 * par->dx * (1.0 - 1e-9)) return PETSC_FALSE;
-  return PETSC_TRUE;
+  return FlumeClearance((void *)c, x, y) >= (c->pack ? 0.0 : 0.5 * par->dx * (1.0 - 1e-9));
 }
 
 static PetscErrorCode FlumeLayFluid(const FlumeCtx *c, const SPHParams *par, ParticleSink *sink)
@@ -101,14 +111,87 @@ static PetscErrorCode FlumeLayWalls(Scene *scene, const FlumeCtx *c, const SPHPa
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode FlumeLay(Scene *scene, const SPHParams *par, ParticleSink *sink)
+/* Every point laid, held back so the fluid can be packed against the solids before it goes to the real sink. */
+typedef struct {
+  PetscInt   n, cap;
+  PetscReal *x, *y, *rho;
+  PetscInt  *kind, *body;
+} PointBuffer;
+
+static PetscErrorCode BufferEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscInt body, PetscReal rho)
 {
-  FlumeCtx *c = (FlumeCtx *)scene->ctx;
+  PointBuffer *B = (PointBuffer *)sink->ctx;
 
   PetscFunctionBeginUser;
-  PetscCall(FlumeLayFluid(c, par, sink));
-  PetscCall(FlumeLayWalls(scene, c, par, sink));
-  for (PetscInt s = 0; s < c->nsolid; s++) PetscCall(SolidLayPolygon(&c->solid[s], par, c->solid_body[s], FlumeSurface, c, sink));
+  if (B->n == B->cap) {
+    PointBuffer N = *B;
+    N.cap         = 2 * B->cap + 1024;
+    PetscCall(PetscMalloc5(N.cap, &N.x, N.cap, &N.y, N.cap, &N.rho, N.cap, &N.kind, N.cap, &N.body));
+    PetscCall(PetscArraycpy(N.x, B->x, B->n));
+    PetscCall(PetscArraycpy(N.y, B->y, B->n));
+    PetscCall(PetscArraycpy(N.rho, B->rho, B->n));
+    PetscCall(PetscArraycpy(N.kind, B->kind, B->n));
+    PetscCall(PetscArraycpy(N.body, B->body, B->n));
+    PetscCall(PetscFree5(B->x, B->y, B->rho, B->kind, B->body));
+    *B = N;
+  }
+  B->x[B->n] = x; B->y[B->n] = y; B->rho[B->n] = rho; B->kind[B->n] = kind; B->body[B->n] = body;
+  B->n++;
+  PetscFunctionReturn(0);
+}
+
+#define FLUME_VIRTUAL (-1) /* kind of the still-lattice points above the surface: packing neighbours, never emitted */
+
+/* Shifts the fluid within a few spacings of a solid until its spacing is even (sph_packing.h). Lattice points above
+   the free surface stand in for the missing fluid there, so the surface is not pulled up. */
+static PetscErrorCode FlumePack(const FlumeCtx *c, const SPHParams *par, PointBuffer *B)
+{
+  const PetscReal dx = par->dx, band = 4.0 * dx;
+  const PetscInt  nv = 2; /* the repulsion reaches 1.5 dx */
+  SPHPackSet      S;
+  ParticleSink    vs = {BufferEmit, B};
+  PetscInt        n0 = B->n, done;
+  PetscReal       last;
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 0;; i++) {
+    const PetscReal x = (i + 0.5) * dx;
+    if (x > c->tank.length) break;
+    for (PetscInt k = 0; k < nv; k++) {
+      const PetscReal y = FlumeSurface((void *)c, x) + (k + 0.5) * dx;
+      if (FlumeClearance((void *)c, x, y) < band + 2.0 * dx) {
+        if (FlumeClear(c, par, x, y)) PetscCall(BufferEmit(&vs, x, y, FLUME_VIRTUAL, SPH_NO_BODY, 0.0));
+      }
+    }
+  }
+  S.n = B->n;
+  S.x = B->x;
+  S.y = B->y;
+  PetscCall(PetscMalloc1(S.n, &S.movable));
+  for (PetscInt p = 0; p < S.n; p++) S.movable[p] = B->kind[p] == SPH_KIND_FLUID && FlumeClearance((void *)c, B->x[p], B->y[p]) < band;
+  PetscCall(SPHPack(&S, dx, c->pack, FlumeClearance, (void *)c, 0.25 * dx, &done, &last));
+  for (PetscInt p = 0; p < S.n; p++)
+    if (S.movable[p]) B->rho[p] = HydrostaticDensity(par, FlumeSurface((void *)c, B->x[p]) - B->y[p]);
+  PetscCall(PetscFree(S.movable));
+  B->n = n0; /* drop the virtual points (they were appended last) */
+  PetscCall(PetscInfo(NULL, "Packing against the solids: %" PetscInt_FMT " iterations, last largest move %g dx\n", done, (double)(last / dx)));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FlumeLay(Scene *scene, const SPHParams *par, ParticleSink *sink)
+{
+  FlumeCtx    *c = (FlumeCtx *)scene->ctx;
+  PointBuffer  B;
+  ParticleSink bs = {BufferEmit, &B};
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(&B, sizeof(B)));
+  PetscCall(FlumeLayFluid(c, par, &bs));
+  PetscCall(FlumeLayWalls(scene, c, par, &bs));
+  for (PetscInt s = 0; s < c->nsolid; s++) PetscCall(SolidLayPolygon(&c->solid[s], par, c->solid_body[s], FlumeSurface, c, &bs));
+  if (c->pack && c->nsolid) PetscCall(FlumePack(c, par, &B));
+  for (PetscInt p = 0; p < B.n; p++) PetscCall(sink->emit(sink, B.x[p], B.y[p], B.kind[p], B.body[p], B.rho[p]));
+  PetscCall(PetscFree5(B.x, B.y, B.rho, B.kind, B.body));
   PetscFunctionReturn(0);
 }
 
@@ -154,6 +237,7 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   PetscCall(PetscNew(&c));
   scene->ctx = c;
   c->dx      = dx;
+  c->pack    = 200;
   PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 4.0, 0.5));
   c->depth = 0.2;
   PetscOptionsBegin(comm, NULL, "Flume (numerical wave tank)", "sphwave");
@@ -161,11 +245,13 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   PetscCall(PetscOptionsBool("-tank_roof", "Close the tank with a roof of boundary particles at -tank_height", "", c->roof, &c->roof, NULL));
   PetscCall(PetscOptionsReal("-beach_toe", "Toe of a plane beach (m from the paddle's rest position); none if not given", "", toe, &toe, &has_toe));
   PetscCall(PetscOptionsReal("-beach_cot", "Beach slope as cot(beta): 19.85 for a 1:19.85 beach (1)", "", cot, &cot, NULL));
+  PetscCall(PetscOptionsInt("-solid_pack", "Packing iterations that even out the fluid against the beach and the obstacles, so a slope holds the fluid as close as a flat bed does (1); 0: the plain lattice, half a spacing clear of them", "", c->pack, &c->pack, NULL));
   PetscCall(PetscOptionsReal("-solitary_hd", "Solitary wave placed in the basin at t = 0: height over depth H/d (1); 0 for none; above 0.78 it breaks", "", hd, &hd, NULL));
   PetscCall(PetscOptionsReal("-solitary_x", "Crest position of that wave at t = 0 (m); default: its front tail (eta/H = 0.002) at the left wall", "", x0, &x0, NULL));
   PetscOptionsEnd();
   PetscCheck(c->depth > 0 && c->depth < c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_depth %g must be in (0, -tank_height = %g) m", (double)c->depth, (double)c->tank.height);
   c->depth = PetscMax(1.0, round(c->depth / dx)) * dx;
+  PetscCheck(c->pack >= 0 && c->pack <= 10000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solid_pack %" PetscInt_FMT " must be in [0, 10000] iterations", c->pack);
   PetscCheck(hd >= 0 && hd <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solitary_hd %g must be in [0, 2]", (double)hd);
   c->sol_H = hd * c->depth;
   if (c->sol_H > 0) {
