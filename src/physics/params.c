@@ -36,7 +36,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCall(PetscOptionsReal("-sph_g", "Gravity (m/s^2)", "", par->g, &par->g, NULL));
   PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (1); alpha = beta = 0 skips the term", "", par->alpha, &par->alpha, NULL));
   PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (1)", "", par->beta, &par->beta, NULL));
-  PetscCall(PetscOptionsReal("-sph_visc_boundary", "Factor in [0, 1] on the artificial viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls, which stop the wall boundary layer damping waves", "", par->visc_boundary, &par->visc_boundary, NULL));
+  PetscCall(PetscOptionsReal("-sph_visc_boundary", "Factor in [0, 1] on the artificial viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls (no wall boundary layer)", "", par->visc_boundary, &par->visc_boundary, NULL));
   PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)", "", par->delta, &par->delta, NULL));
   PetscCall(PetscOptionsBool("-sph_delta_hydrostatic", "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)", "", par->delta_hydrostatic, &par->delta_hydrostatic, NULL));
   PetscCall(PetscOptionsBool("-sph_kgc", "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme", "", par->kgc, &par->kgc, NULL));
