@@ -30,6 +30,11 @@ target_link_libraries(test_packing PRIVATE sphcore PkgConfig::CHECK)
 add_test(NAME packing COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} $<TARGET_FILE:test_packing>)
 set_tests_properties(packing PROPERTIES LABELS quick TIMEOUT 60)
 
+add_executable(test_forces test_forces.c)
+target_link_libraries(test_forces PRIVATE sphcore PkgConfig::CHECK)
+add_test(NAME forces COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} $<TARGET_FILE:test_forces>)
+set_tests_properties(forces PROPERTIES LABELS quick TIMEOUT 60)
+
 add_executable(test_snapshot test_snapshot.c)
 target_link_libraries(test_snapshot PRIVATE sphcore)
 foreach(np 1 3)
