@@ -1,5 +1,5 @@
 /* The pair sums of eq. 4 on a hand-built cell list of two particles (serial; PETSc only for its allocator). */
-#include <check.h>
+#include "check_petsc_main.h"
 #include <math.h>
 #include "sph_forces.h"
 #include "sph_scene.h"
@@ -56,18 +56,10 @@ END_TEST
 
 int main(int argc, char **argv)
 {
-  Suite   *s  = suite_create("forces");
-  TCase   *tc = tcase_create("core");
-  SRunner *sr;
-  int      nf;
+  Suite *s  = suite_create("forces");
+  TCase *tc = tcase_create("core");
 
-  if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
   tcase_add_test(tc, visc_boundary_factor);
   suite_add_tcase(s, tc);
-  sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  nf = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  if (PetscFinalize()) return 1;
-  return nf == 0 ? 0 : 1;
+  return CheckRunWithPetsc(&argc, &argv, s);
 }

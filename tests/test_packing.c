@@ -1,5 +1,5 @@
 /* Packing of the fluid against walls (sph_packing.h), serial: PETSc only for its allocator. */
-#include <check.h>
+#include "check_petsc_main.h"
 #include <math.h>
 #include "sph_packing.h"
 
@@ -68,20 +68,12 @@ END_TEST
 
 int main(int argc, char **argv)
 {
-  Suite   *s  = suite_create("packing");
-  TCase   *tc = tcase_create("core");
-  SRunner *sr;
-  int      nf;
+  Suite *s  = suite_create("packing");
+  TCase *tc = tcase_create("core");
 
-  if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
   tcase_add_test(tc, lattice_stays);
   tcase_add_test(tc, gap_closes);
   tcase_add_test(tc, too_close_moves_away);
   suite_add_tcase(s, tc);
-  sr = srunner_create(s);
-  srunner_run_all(sr, CK_NORMAL);
-  nf = srunner_ntests_failed(sr);
-  srunner_free(sr);
-  if (PetscFinalize()) return 1;
-  return nf == 0 ? 0 : 1;
+  return CheckRunWithPetsc(&argc, &argv, s);
 }
