@@ -4,11 +4,12 @@
 For each k d the script picks the period from the dispersion relation, a tank long enough that the reflection
 from the end wall reaches the farthest gauge only after the measuring window, gauges at 1, 1.5 and 2 wavelengths
 from the paddle, runs sphwave, and measures the first-harmonic wave height over the window (after the ramped
-front has passed at the group velocity). Prints and writes bench/paddle_<paddle>.csv and .png with the wall time
-next to the error.
+front has passed at the group velocity), and also the crest-to-trough height of the phase-averaged wave (the two
+differ where the second harmonic is strong, k d = 0.5 at H/d = 0.1). Prints and writes bench/paddle_<paddle>.csv
+and .png with the wall time next to the error. --reuse analyses a finished run's output instead of running it.
 
   scripts/paddle_sweep.py [--paddle piston|flap] [--kd 0.5,1,1.5,2] [--dpd 20] [--hd 0.1] [--np 2]
-      [--alpha 0.01] [--delta 0.1] [--extra "-sph_hcoef 1.5"]
+      [--alpha 0.01] [--delta 0.1] [--extra "-sph_hcoef 1.5"] [--reuse]
 """
 import argparse
 import json
@@ -34,6 +35,7 @@ ap.add_argument('--alpha', type=float, default=0.01)
 ap.add_argument('--delta', type=float, default=0.1)
 ap.add_argument('--extra', default='')
 ap.add_argument('--out', default=os.path.join(ROOT, 'bench'))
+ap.add_argument('--reuse', action='store_true', help='analyse the output of a finished run (summary.json present) again')
 a = ap.parse_args()
 
 g, d = 9.81, a.depth
@@ -61,10 +63,14 @@ for kd in [float(v) for v in a.kd.split(',')]:
            '-sph_tfinal', f'{t1:.6g}', '-gauge_x', ','.join(f'{x:.6g}' for x in xs), '-measure_interval', f'{T / 40:.6g}',
            '-output_dir', outdir, '-quiet'] + a.extra.split()
     print(f'k d = {kd:g}: T = {T:.4f} s, wavelength {lam:.4f} m, H = {H * 1e3:.2f} mm, stroke {S * 1e3:.2f} mm, tank {L:.3f} m, t = {t1:.2f} s', flush=True)
-    t0 = time.time()
-    subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
-    wall = time.time() - t0
-    s = sphout.summary(outdir)
+    if a.reuse and os.path.exists(os.path.join(outdir, 'summary.json')):
+        s = sphout.summary(outdir)
+        wall = s['wall_seconds']
+    else:
+        t0 = time.time()
+        subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
+        wall = time.time() - t0
+        s = sphout.summary(outdir)
     gz = sphout.read_csv(os.path.join(outdir, 'gauges.csv'))
     t = gz['t_s']
     for name, eta in gz.items():
@@ -73,11 +79,13 @@ for kd in [float(v) for v in a.kd.split(',')]:
         x = sphout.gauge_x(name)
         sel = (t >= ramp + x / cg + T) & (t <= t1) & np.isfinite(eta)
         Hm, Tm = sphout.first_harmonic(t[sel], eta[sel], T)
+        Hp = sphout.phase_averaged_height(t[sel], eta[sel], T)
         rows.append(dict(kd=kd, x_over_L=x / lam, H_theory_mm=H * 1e3, H_mm=Hm * 1e3, error_pct=(Hm / H - 1) * 100,
+                         H_crest_trough_mm=Hp * 1e3, crest_trough_error_pct=(Hp / H - 1) * 100,
                          period_error_pct=(Tm / T - 1) * 100, d_over_dx=a.dpd, fluid=s['fluid_particles'],
                          ranks=a.np, wall_s=wall))
         r = rows[-1]
-        print(f'   gauge {r["x_over_L"]:.1f} wavelengths: H = {r["H_mm"]:.3f} mm ({r["error_pct"]:+.1f} %), period {r["period_error_pct"]:+.2f} %; {r["fluid"]} fluid particles, {wall:.0f} s wall on {a.np} ranks', flush=True)
+        print(f'   gauge {r["x_over_L"]:.1f} wavelengths: first harmonic H = {r["H_mm"]:.3f} mm ({r["error_pct"]:+.1f} %), crest to trough {r["H_crest_trough_mm"]:.3f} mm ({r["crest_trough_error_pct"]:+.1f} %), period {r["period_error_pct"]:+.2f} %; {r["fluid"]} fluid particles, {wall:.0f} s wall on {a.np} ranks', flush=True)
 csv = os.path.join(a.out, f'paddle_{a.paddle}_dpd{a.dpd:g}.csv')
 sphout.write_rows(csv, rows)
 try:

@@ -67,6 +67,20 @@ def first_harmonic(t, eta, period):
     return fit(w0), 2 * np.pi / wbest
 
 
+def phase_averaged_height(t, eta, period, harmonics=4):
+    """Crest-to-trough height of the phase-averaged wave: the least-squares Fourier series at the paddle frequency
+    and its first harmonics, then max - min over one period. What a laboratory's wave height means for a steady
+    train, and robust to particle noise; for steep or shallow waves it differs from the first harmonic, because
+    the second harmonic carries energy."""
+    w = 2 * np.pi / period
+    cols = [np.ones_like(t)]
+    for n in range(1, harmonics + 1):
+        cols += [np.cos(n * w * t), np.sin(n * w * t)]
+    c = np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)[0]
+    tp = np.linspace(0.0, period, 721)
+    wave = c[0] + sum(c[2 * n - 1] * np.cos(n * w * tp) + c[2 * n] * np.sin(n * w * tp) for n in range(1, harmonics + 1))
+    return wave.max() - wave.min()
+
 def gauge_x(name):
     """x (m) of a gauges.csv column named eta_m_at_x_<x>_m."""
     return float(name.split('_x_')[1].split('_m')[0])
