@@ -33,12 +33,4 @@ static inline double sph_kernel_f(double r, double h)
   if (q < 2.0) { const double t = 2.0 - q; return -0.75 * s / h * t * t / r; }
   return 0.0;
 }
-/* Rows of boundary particles (dx apart, the first dx/2 outside the wall) that a fluid particle dx/2 inside the
-   wall reaches with support 2h, h = hcoef dx: with fewer, the wall's kernel sum is cut short and it holds fluid
-   less firmly. Never fewer than the seed's two. hcoef 1.3 -> 2, 2 -> 3, 2.6 -> 5. */
-static inline int sph_kernel_wall_rows(double hcoef)
-{
-  const int rows = (int)ceil(2.0 * hcoef - 1e-9) - 1;
-  return rows < 2 ? 2 : rows;
-}
 #endif

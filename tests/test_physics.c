@@ -55,29 +55,6 @@ START_TEST(kernel_support)
 }
 END_TEST
 
-/* The default wall: the kernel sum a fluid particle dx/2 from the wall gets from the default rows equals the sum
-   from a wall of 12 rows (nothing is cut off), and one row fewer would lose a part of it (for more than 2). */
-static double WallSum(double hc, int rows)
-{
-  double s = 0;
-  for (int r = 0; r < rows; r++)
-    for (int i = -12; i <= 12; i++) s += sph_kernel_w(sqrt(i * i + (r + 1.0) * (r + 1.0)), hc);
-  return s;
-}
-
-START_TEST(default_wall_rows_fill_the_support)
-{
-  ck_assert_int_eq(sph_kernel_wall_rows(1.3), 2);
-  ck_assert_int_eq(sph_kernel_wall_rows(2.0), 3);
-  ck_assert_int_eq(sph_kernel_wall_rows(2.6), 5);
-  for (double hc = 0.8; hc <= 3.0001; hc += 0.1) {
-    const int R = sph_kernel_wall_rows(hc);
-    ck_assert_msg(fabs(WallSum(hc, R) - WallSum(hc, 12)) < 1e-12 * WallSum(hc, 12), "h/dx = %g: %d rows cut the support", hc, R);
-    if (R > 2) ck_assert_msg(WallSum(hc, R - 1) < (1 - 1e-6) * WallSum(hc, R), "h/dx = %g: %d rows are more than needed", hc, R);
-  }
-}
-END_TEST
-
 START_TEST(eos_round_trip_and_sound_speed)
 {
   const double rho0 = 1000, g = 9.81, H = 0.4, gamma = 7, B = sph_eos_tait_b(200, rho0, g, H, gamma);
@@ -154,7 +131,6 @@ int main(void)
   tcase_add_test(tc, kernel_normalisation);
   tcase_add_test(tc, kernel_gradient_matches_fd);
   tcase_add_test(tc, kernel_support);
-  tcase_add_test(tc, default_wall_rows_fill_the_support);
   tcase_add_test(tc, eos_round_trip_and_sound_speed);
   tcase_add_test(tc, predictor_corrector_second_order);
   suite_add_tcase(s, tc);

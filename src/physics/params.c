@@ -1,6 +1,5 @@
 #include "sph_params.h"
 #include "sph_eos.h"
-#include "sph_kernel.h"
 
 PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
 {
@@ -17,6 +16,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->visc_boundary   = 1.0;
   par->delta           = 0.0;
   par->delta_hydrostatic = PETSC_TRUE;
+  par->wall_rows       = 2;
   par->boundary_clamp  = PETSC_FALSE;
   par->kgc             = PETSC_FALSE;
   par->cfl             = 0.3;
@@ -40,8 +40,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)", "", par->delta, &par->delta, NULL));
   PetscCall(PetscOptionsBool("-sph_delta_hydrostatic", "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)", "", par->delta_hydrostatic, &par->delta_hydrostatic, NULL));
   PetscCall(PetscOptionsBool("-sph_kgc", "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme", "", par->kgc, &par->kgc, NULL));
-  par->wall_rows = sph_kernel_wall_rows(par->hcoef); /* after -sph_hcoef: the default fills the kernel support */
-  PetscCall(PetscOptionsInt("-sph_wall_rows", "Rows of fixed boundary particles on every wall (1); default: enough to fill the support 2h seen from the first fluid row (2 for h <= 1.5 dx, 3 for h = 2 dx)", "", par->wall_rows, &par->wall_rows, NULL));
+  PetscCall(PetscOptionsInt("-sph_wall_rows", "Rows of fixed boundary particles on every wall (1)", "", par->wall_rows, &par->wall_rows, NULL));
   PetscCall(PetscOptionsBool("-sph_boundary_clamp", "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)", "", par->boundary_clamp, &par->boundary_clamp, NULL));
   PetscCall(PetscOptionsReal("-sph_cfl", "Time-step factor on Monaghan's force and acoustic criteria (1)", "", par->cfl, &par->cfl, NULL));
   PetscCall(PetscOptionsReal("-sph_tfinal", "End time (s)", "", par->tfinal, &par->tfinal, NULL));
