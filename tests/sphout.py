@@ -49,14 +49,21 @@ def linear_wave(period, depth, g=9.81):
     return k, 2 * np.pi / k, 0.5 * w / k * (1 + 2 * kd / np.sinh(2 * kd))
 
 
+def fourier_fit(t, eta, w, harmonics):
+    """Least-squares coefficients [mean, cos w t, sin w t, cos 2w t, sin 2w t, ...] of eta(t) up to the given harmonic."""
+    cols = [np.ones_like(t)]
+    for n in range(1, harmonics + 1):
+        cols += [np.cos(n * w * t), np.sin(n * w * t)]
+    return np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)[0]
+
+
 def first_harmonic(t, eta, period):
     """Height 2|a| of the least-squares fit eta ~ a cos(wt) + b sin(wt) + c at the paddle frequency, and the period
     of the best-fitting sinusoid (frequency scanned within 20 % of the paddle's, refined by a parabola): steadier
     over a window of two or three periods than counting zero crossings."""
     def fit(w):
-        A = np.column_stack([np.cos(w * t), np.sin(w * t), np.ones_like(t)])
-        c = np.linalg.lstsq(A, eta, rcond=None)[0]
-        return 2 * np.hypot(c[0], c[1])
+        c = fourier_fit(t, eta, w, 1)
+        return 2 * np.hypot(c[1], c[2])
     w0 = 2 * np.pi / period
     ws = w0 * np.linspace(0.8, 1.2, 401)
     amp = np.array([fit(w) for w in ws])
@@ -73,10 +80,7 @@ def phase_averaged_height(t, eta, period, harmonics=4):
     train, and robust to particle noise; for steep or shallow waves it differs from the first harmonic, because
     the second harmonic carries energy."""
     w = 2 * np.pi / period
-    cols = [np.ones_like(t)]
-    for n in range(1, harmonics + 1):
-        cols += [np.cos(n * w * t), np.sin(n * w * t)]
-    c = np.linalg.lstsq(np.column_stack(cols), eta, rcond=None)[0]
+    c = fourier_fit(t, eta, w, harmonics)
     tp = np.linspace(0.0, period, 721)
     wave = c[0] + sum(c[2 * n - 1] * np.cos(n * w * tp) + c[2 * n] * np.sin(n * w * tp) for n in range(1, harmonics + 1))
     return wave.max() - wave.min()
