@@ -18,25 +18,22 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
 pkg_check_modules(HDF5P REQUIRED IMPORTED_TARGET hdf5-openmpi) # PETSc.pc exports neither MPI nor HDF5 flags
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 
+# One folder per concern: particles, physics, parallel, scenes, io, driver. A new scene file is picked up here
+# (re-run cmake) and listed in the table of src/scenes/scene.c.
+file(GLOB SPH_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scenes/*.c)
 add_library(sphcore STATIC
+  src/particles/particles.c
   src/physics/params.c
-  src/physics/forces.c
+  src/physics/rates.c
   src/parallel/decomp.c
+  src/parallel/migrate.c
   src/parallel/halo.c
   src/parallel/celllist.c
-  src/scenes/scene.c
-  src/scenes/gravity.c
-  src/scenes/tank.c
-  src/scenes/damping.c
-  src/scenes/dambreak.c
-  src/scenes/still.c
-  src/scenes/flume.c
-  src/scenes/wavemaker.c
-  src/scenes/solid.c
-  src/scenes/packing.c
+  ${SPH_SCENES}
   src/io/probes.c
   src/io/snapshot.c
   src/io/output.c
+  src/driver/setup.c
   src/driver/sim.c
   src/driver/run.c)
 target_include_directories(sphcore PUBLIC include)

@@ -1,10 +1,14 @@
-/* What a run writes: snapshots (HDF5 + XDMF), diagnostics.csv, summary.json. */
+/* What a run writes: snapshots (HDF5 + XDMF), diagnostics.csv, summary.json. Takes the particles as a view. */
 #ifndef SPHWAVE_OUTPUT_H
 #define SPHWAVE_OUTPUT_H
-#include "sph_sim.h"
+#include "sph_particles.h"
+#include "sph_params.h"
+#include "sph_scene.h"
 #include "snapshot.h"
 
 typedef struct {
+  MPI_Comm       comm;
+  PetscMPIInt    rank;
   SnapshotWriter snap;
   PetscInt       nsnap;
   PetscReal     *pbuf;    /* pressure for the snapshot, grown as needed */
@@ -12,13 +16,24 @@ typedef struct {
   FILE          *diag;    /* rank 0 only */
 } Output;
 
-PetscErrorCode OutputCreate(Sim *sim, Output *out);
+/* What summary.json says of the run besides the parameters. */
+typedef struct {
+  const char    *scene;
+  PetscMPIInt    ranks;
+  PetscInt       nfluid, nbound, steps, migrations;
+  PetscReal      t;
+  PetscLogDouble wall;
+  PetscInt       cells[2], rank_grid[2];
+} RunSummary;
+
+/* Creates -output_dir and starts diagnostics.csv (collective). */
+PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out);
 PetscErrorCode OutputDestroy(Output *out);
-PetscErrorCode OutputSnapshot(Sim *sim, Output *out);
+/* One snapshot of the table's snapshot fields plus the pressure (collective). */
+PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParams *par, PetscReal t);
 /* One diagnostics.csv row (collective): time, dt, steps, fluid particles, energies, max |v|, max |rho/rho0 - 1|,
    and fluid particles outside the tank (leaked through a wall). */
-PetscErrorCode OutputDiagnostics(Sim *sim, Output *out);
-PetscErrorCode OutputSummary(Sim *sim, PetscLogDouble wall);
-/* The whole run: steps to tfinal (or -sph_max_steps) with output, progress line and summary. */
-PetscErrorCode SimRun(Sim *sim);
+PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *scene, PetscReal t, PetscReal dt, PetscInt step);
+/* summary.json (rank 0): the run, every parameter, and the options used. */
+PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunSummary *s);
 #endif

@@ -14,7 +14,7 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
   static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const PetscInt   gx = cl->gx, gy = cl->gy;
   const PetscReal *x = cl->x, *y = cl->y;
-  const PetscInt  *owner = cl->owner, *start = cl->start;
+  const PetscInt  *src = cl->src, *start = cl->start, nowned = cl->nowned;
 
   for (PetscInt cj = 0; cj < gy; cj++) {
     for (PetscInt ci = 0; ci < gx; ci++) {
@@ -26,9 +26,9 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
         if (!cl->nown[c] && !cl->nown[d]) continue;
         for (PetscInt i = start[c]; i < start[c + 1]; i++) {
           const PetscReal xi = x[i], yi = y[i];
-          const int       oi = owner[i] >= 0;
+          const int       oi = src[i] < nowned;
           for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < start[d + 1]; j++) {
-            if (!oi && owner[j] < 0) continue;
+            if (!oi && src[j] >= nowned) continue;
             const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
             if (r2 < rc2) fn(ctx, i, j, dx, dy, r2);
           }

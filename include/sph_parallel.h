@@ -1,8 +1,10 @@
-/* Parallel plumbing: decomposition into ranks over a DMDA cell grid, ghost (halo) exchange, and the rank-local
-   cell list over owned plus ghost particles. Knows nothing of the physics beyond which fields travel. */
+/* Parallel plumbing: decomposition into ranks over a DMDA cell grid, migration, ghost (halo) exchange, and the
+   rank-local cell list over owned plus ghost particles. Knows nothing of the physics: which fields travel comes
+   from the particle table. */
 #ifndef SPHWAVE_PARALLEL_H
 #define SPHWAVE_PARALLEL_H
 #include <petscdmda.h>
+#include "sph_particles.h"
 
 /* The cell grid: cells at least 2h + skin wide, so all neighbours of a particle that drifted at most skin/2 out of
    its rank's box are in the one-cell ring around that box. */
@@ -34,35 +36,29 @@ static inline PetscInt DecompCellIndex(PetscReal s, PetscInt n)
   return (PetscInt)c;
 }
 
-/* What a ghost carries: everything the density and force sums read. */
-typedef struct {
-  PetscReal x, y, vx, vy, rho, m;
-  PetscInt  kind;
-} GhostRecord;
-
+/* Ghost exchange. A ghost carries every field the table marks SPH_FIELD_GHOST, packed into one record of
+   recsize bytes (layout from the table at HaloCreate). */
 typedef struct {
   MPI_Comm     comm;              /* private duplicate: halo tags never meet anybody else's */
   PetscInt     nsend[9], nrecv[9];
+  size_t       recsize, recoff[SPH_MAX_FIELDS]; /* record size, offset of each ghost field in it */
   PetscInt     cap_send, cap_recv;
-  GhostRecord *sbuf, *rbuf;       /* send buffer (by direction) and received ghosts (contiguous) */
-  PetscInt    *sidx;              /* local index of each sent record, for HaloExchangeValues */
-  PetscInt     cap_vals;
-  PetscReal   *svals;
-  PetscInt     nghost;
+  char        *sbuf, *rbuf;       /* send records (by direction) and received records (contiguous) */
+  PetscInt    *sidx;              /* local index of each sent record, for HaloUpdateSlots */
+  PetscInt     cap_vals, cap_rvals;
+  PetscReal   *svals, *rvals;
+  PetscInt     nghost, cap_ghost;
+  ParticleView ghost;             /* the received ghosts, unpacked: only the ghost fields are set */
   PetscReal    radius;            /* ghost radius: 2h + skin/2 */
 } Halo;
 
 PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, Halo *halo);
 PetscErrorCode HaloDestroy(Halo *halo);
-/* Sends copies of owned particles within radius of each neighbour's box; afterwards halo->rbuf[0..nghost). */
-PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscReal *v, const PetscReal *rho, const PetscReal *m, const PetscInt *kind);
+/* Sends copies of owned particles within radius of each neighbour's box; afterwards halo->ghost holds nghost. */
+PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *own);
 
-/* After HaloExchange: sends nc values per particle (vals[nc p + c], p the local index) to the same ghosts, received
-   into out[nc g + c] in the ghost order of rbuf. For quantities computed from the sums (kernel correction). */
-PetscErrorCode HaloExchangeValues(Halo *halo, const Decomp *dec, PetscInt nc, const PetscReal *vals, PetscReal *out);
-
-/* Owned and ghost particles gathered into one structure-of-arrays sorted by cell (counting sort), so the pair
-   loops read contiguous memory. Slots [0, n) with owner[s] >= 0 are owned (owner = local swarm index). */
+/* Owned and ghost particles sorted by cell (counting sort), so the pair loops read contiguous memory. Only where
+   each particle is: the values the sums read are gathered by the physics through src[]. */
 typedef struct {
   PetscInt   n, cap;
   PetscInt   gx, gy;              /* local cells, owned plus one ring */
@@ -70,19 +66,45 @@ typedef struct {
   PetscInt  *nown;                /* owned particles per cell */
   PetscInt  *cursor;              /* scratch for the scatter */
   PetscInt  *cell;                /* per input particle (scratch) */
-  PetscInt  *owner;               /* swarm index of an owned slot, -1 for a ghost */
-  PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[n + g]) */
+  PetscInt  *src;                 /* input index of each slot: < nowned an owned particle, else ghost src - nowned */
+  PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;
-  PetscReal *x, *y, *vx, *vy, *rho, *p, *m;
-  PetscInt  *kind;
-  /* rates written by the pair loops */
-  PetscReal *drho, *ax, *ay, *mu;  /* mu: max_j h|v_ij.r_ij|/(r_ij^2 + eta^2), for the time step */
-  PetscReal *L;                    /* kernel gradient correction, Lxx Lxy Lyy per slot (only with -sph_kgc) */
-  PetscInt   Lcap;
+  PetscReal *x, *y;
 } CellList;
 
 PetscErrorCode CellListCreate(const Decomp *dec, CellList *cl);
 PetscErrorCode CellListDestroy(CellList *cl);
-/* Counting sort of n owned particles plus the halo's ghosts into cl (p and the rates are left to the physics). */
-PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscReal *v, const PetscReal *rho, const PetscReal *m, const PetscInt *kind, const Halo *halo);
+/* Counting sort of n owned particles (x interleaved) and ng ghosts (xg interleaved) into cl. */
+PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, PetscInt ng, const PetscReal *xg);
+
+/* After HaloExchange and CellListBuild: nc values per slot (byslot[nc s + c]) of every owned particle sent to its
+   ghosts on the neighbours, written into their ghost slots. For quantities computed from the sums (kernel
+   correction). */
+PetscErrorCode HaloUpdateSlots(Halo *halo, const Decomp *dec, const CellList *cl, PetscInt nc, PetscReal *byslot);
+
+/* Migration: particles are handed to their owner ranks only once one may have left the skin, and the particle set
+   is checked after every migration. */
+typedef struct {
+  PetscInt   nfluid, nbound;
+  PetscReal  mass;
+  PetscInt64 idsum, idsq;         /* sum of ids and of squared ids (wraps): a checksum of the id set */
+} ParticleInvariants;
+
+/* Global counts, mass and id checksums of the swarm (collective). */
+PetscErrorCode ParticleInvariantsCompute(DM sw, ParticleInvariants *inv);
+
+typedef struct {
+  ParticleInvariants inv;         /* conserved through every migration */
+  PetscReal  dist;                /* migrate once a particle may have moved this far since the last migration */
+  PetscReal  cfl, h, c0;          /* the coming step is at most cfl h / c0 long */
+  PetscReal *xref;                /* positions at the last migration */
+  PetscInt   cap, count;
+} Migrator;
+
+/* Records the invariants and reference positions of the swarm as laid. */
+PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h, PetscReal c0, Migrator *mg);
+PetscErrorCode MigratorDestroy(Migrator *mg);
+/* Migrates if some particle may pass dist during the coming step (vmax: the fastest speed of the last step on this
+   rank); errors naming the step and time if a position is not finite or the particle set changed. */
+PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *migrated);
 #endif

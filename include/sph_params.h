@@ -14,6 +14,7 @@ typedef struct {
   PetscReal gamma;      /* Tait exponent */
   PetscReal bcoef;      /* B = bcoef rho0 g H / gamma */
   PetscReal g;          /* gravity magnitude, m/s^2 */
+  PetscReal H;          /* representative depth of the scene, m (derived) */
   PetscReal B, c0;      /* derived once the scene gives H */
   PetscReal alpha, beta;/* Monaghan artificial viscosity; both zero: the term is not computed */
   PetscReal visc_boundary; /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
@@ -33,6 +34,19 @@ typedef struct {
   PetscReal diag_interval;   /* simulated s between diagnostics rows */
   PetscBool quiet;
 } SPHParams;
+
+/* One entry per member of SPHParams: its option (NULL for a derived value), its key in summary.json, its type,
+   where it is, and the -help text with units. Reading the options and writing summary.json both walk this table,
+   so a new parameter is one member and one entry. */
+typedef enum { SPH_PARAM_REAL, SPH_PARAM_INT, SPH_PARAM_BOOL, SPH_PARAM_STRING } SPHParamType;
+typedef struct {
+  const char  *option, *key;
+  SPHParamType type;
+  size_t       offset, size;
+  const char  *help;
+} SPHParamEntry;
+extern const SPHParamEntry SPHParamTable[];
+extern const PetscInt      SPHParamTableSize;
 
 /* Reads every -sph_* / -output_* option (with -help text), checks ranges with messages naming the option. */
 PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par);

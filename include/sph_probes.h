@@ -3,11 +3,15 @@
    (runup.csv) and the wavemaker (paddle.csv). Each file exists only if the scene has something to put in it. */
 #ifndef SPHWAVE_PROBES_H
 #define SPHWAVE_PROBES_H
-#include "sph_sim.h"
+#include "sph_particles.h"
+#include "sph_params.h"
+#include "sph_scene.h"
 
 #define SPH_MAX_GAUGES 64
 
 typedef struct {
+  MPI_Comm    comm;
+  PetscMPIInt rank;
   PetscReal  interval, next;
   PetscInt   ngauge, nprobe;
   PetscReal  gx[SPH_MAX_GAUGES], pxy[2 * SPH_MAX_GAUGES];
@@ -19,10 +23,11 @@ typedef struct {
 } Probes;
 
 /* Reads and checks -measure_interval, -gauge_x, -probe_xy (no files). */
-PetscErrorCode ProbesSetFromOptions(Sim *sim, Probes *pr);
+PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const Scene *scene, Probes *pr);
 /* The above, then opens the CSV files on rank 0. */
-PetscErrorCode ProbesCreate(Sim *sim, Probes *pr);
+PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *scene, Probes *pr);
 PetscErrorCode ProbesDestroy(Probes *pr);
-/* Samples every instrument now (collective); SimRun calls it when the sampling time is due. */
-PetscErrorCode ProbesSample(Sim *sim, Probes *pr);
+/* Samples every instrument at time t (collective); F: the force on each body of the scene. The run calls it when
+   the sampling time is due. */
+PetscErrorCode ProbesSample(Probes *pr, const ParticleView *P, const SPHParams *par, Scene *scene, PetscReal t, const PetscReal F[][2]);
 #endif

@@ -2,15 +2,11 @@
    The step loop never asks which scene it runs; it calls these hooks. */
 #ifndef SPHWAVE_SCENE_H
 #define SPHWAVE_SCENE_H
+#include "sph_particles.h"
 #include "sph_params.h"
 #include "sph_damping.h"
 
-/* Fluid moves by the sums; boundary particles are fixed; moving boundary particles follow their body's prescribed
-   rigid motion (a wavemaker). Every non-fluid kind takes part in the sums the same way. */
-enum { SPH_KIND_FLUID = 0, SPH_KIND_BOUNDARY = 1, SPH_KIND_MOVING = 2 };
-
 #define SPH_MAX_BODIES 16
-#define SPH_NO_BODY    (-1)
 
 /* Where a builder sends the particles it lays, in a deterministic order (the order defines the global ids).
    body: index into Scene.body of the solid the particle belongs to (forces are summed per body), or SPH_NO_BODY. */
@@ -31,8 +27,6 @@ typedef struct {
   PetscBool moving; /* its particles are SPH_KIND_MOVING and follow Scene.motion */
 } SceneBody;
 
-struct Sim;
-
 typedef struct Scene {
   char      name[64];
   PetscReal lo[2], hi[2];           /* extent of the cell grid, m: every particle should stay inside */
@@ -44,8 +38,8 @@ typedef struct Scene {
   PetscErrorCode (*lay)(struct Scene *, const SPHParams *, ParticleSink *);
   /* body force per unit mass at time t (gravity, or a moving frame's apparent gravity) */
   PetscErrorCode (*body_force)(struct Scene *, const SPHParams *, PetscReal t, PetscReal f[2]);
-  /* optional: called at every diagnostics time, collective (e.g. the dam-break front) */
-  PetscErrorCode (*monitor)(struct Scene *, struct Sim *, PetscBool final);
+  /* optional: called at every diagnostics time with the owned particles, collective (e.g. the dam-break front) */
+  PetscErrorCode (*monitor)(struct Scene *, const SPHParams *, const ParticleView *, PetscReal t, PetscBool final);
   PetscErrorCode (*destroy)(struct Scene *);
   /* solids with a measured force; moving ones need motion() */
   PetscInt  nbody;
@@ -65,14 +59,10 @@ typedef struct Scene {
   DampingZone damping;
 } Scene;
 
-/* Reads -scene NAME and builds it. */
+/* Reads -scene NAME and builds it; the scenes and their one-line descriptions are the table in src/scenes/scene.c
+   (a builder per file: SceneCreate_<Name>(comm, par, scene) fills the hooks above and reads its own options). */
 PetscErrorCode SceneCreateFromOptions(MPI_Comm comm, const SPHParams *par, Scene *scene);
 PetscErrorCode SceneDestroy(Scene *scene);
-
-/* Builders, one file each. */
-PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *scene);
-PetscErrorCode SceneCreate_Still(MPI_Comm comm, const SPHParams *par, Scene *scene);
-PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *scene);
 
 /* Adds a body (name shown in forces.csv) and returns its index. */
 PetscErrorCode SceneAddBody(MPI_Comm comm, Scene *scene, const char *name, PetscBool moving, PetscInt *body);

@@ -1,10 +1,12 @@
-/* The simulation: particles in a DMSwarm, the decomposition, and one predictor-corrector step (seed eqs. 7-10). */
+/* The simulation: particles in a DMSwarm, the decomposition, one predictor-corrector step (seed eqs. 7-10) and
+   the run loop. The driver calls io and scenes; they never call back into it (they take a ParticleView). */
 #ifndef SPHWAVE_SIM_H
 #define SPHWAVE_SIM_H
-#include <petscdmswarm.h>
+#include "sph_particles.h"
 #include "sph_params.h"
 #include "sph_scene.h"
 #include "sph_parallel.h"
+#include "sph_rates.h"
 
 typedef struct Sim {
   MPI_Comm    comm;
@@ -12,44 +14,40 @@ typedef struct Sim {
   SPHParams   par;
   Scene       scene;
   Decomp      dec;
+  Migrator    mig;                /* also holds the conserved counts, mass and id checksums */
   Halo        halo;
   CellList    cl;
-  DM          sw;                 /* fields x(2) v(2) rho m kind gid; ghosts live outside it */
+  SPHSlots    slots;              /* values and rates per cell-list slot */
+  DM          sw;                 /* the fields of the particle table; ghosts live outside it */
   PetscReal   t, dt;
-  PetscInt    step, nmigrate;
-  PetscReal   migrate_dist;       /* migrate once a particle moved this far since the last migration */
-  /* conserved through every migration, checked after each */
-  PetscInt    nfluid, nbound, nmoving;
-  PetscReal   mass;
-  PetscInt64  idsum;
-  PetscInt64  idsq;               /* sum of squared ids, wraps: a checksum of the id set */
-  /* per-step work arrays, grown only when the local count grows */
+  PetscInt    step;
+  PetscInt    nmoving;            /* moving boundary particles (0: no body motion work) */
+  /* stage-n values of the predictor-corrector, grown only when the local count grows */
   PetscInt    cap;
-  PetscReal  *xref, *x0, *v0, *rho0;
-  PetscReal   vmax_prev;
-  PetscBool   rates_valid;        /* the cell list's rates and slots belong to the current particles */
-  PetscReal  *kgc_own, *kgc_ghost; /* kernel correction by swarm index and by ghost (-sph_kgc only) */
-  PetscInt    kgc_cap[2];           /* body force per unit mass at the last evaluation */
+  PetscReal  *x0, *v0, *rho0;
+  PetscReal   vmax_prev;          /* fastest fluid particle of the last step on this rank */
+  PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
 } Sim;
 
+/* PetscLogEvents of the phases, registered once (SimRegisterEvents). */
+typedef struct {
+  PetscLogEvent lay, migrate, halo, celllist, rates, integrate, output;
+} SimEvents;
+extern SimEvents SimLogEvents;
+PetscErrorCode   SimRegisterEvents(void);
+
+/* Reads the options, builds the scene, decomposes and lays the particles (src/driver/setup.c). */
 PetscErrorCode SimCreate(MPI_Comm comm, Sim **sim);
 PetscErrorCode SimDestroy(Sim **sim);
 /* One step of the predictor-corrector with the variable time step; dt is clipped so t never passes tfinal. */
 PetscErrorCode SimStep(Sim *sim);
-
-/* Read access to the owned particles (restore before the next step). */
-typedef struct {
-  PetscInt    n;
-  PetscReal  *x, *v, *rho, *m;
-  PetscInt   *kind;
-  PetscInt64 *gid;
-  PetscReal  *xb;   /* where each particle was laid (moving bodies move it from there) */
-  PetscInt   *body;
-} SimParticles;
-PetscErrorCode SimGetParticles(Sim *sim, SimParticles *P);
-PetscErrorCode SimRestoreParticles(Sim *sim, SimParticles *P);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */
 PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2]);
-/* Registers the PetscLogEvents once. */
-PetscErrorCode SimRegisterEvents(void);
+/* The whole run: steps to tfinal (or -sph_max_steps) with measurements, output, progress line and summary
+   (src/driver/run.c). */
+PetscErrorCode SimRun(Sim *sim);
+
+/* The owned particles, for io, scenes and tests (restore before the next step). */
+static inline PetscErrorCode SimGetParticles(Sim *sim, ParticleView *P) { return ParticlesGetView(sim->sw, P); }
+static inline PetscErrorCode SimRestoreParticles(Sim *sim, ParticleView *P) { return ParticlesRestoreView(sim->sw, P); }
 #endif

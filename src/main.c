@@ -2,7 +2,7 @@ static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Parti
                            "Run a scene with:  mpirun -n 2 sphwave -options_file input/breaking.opts [-option value ...]\n"
                            "Options are grouped as -sph_* (scheme), -tank_* and -<scene>_* (geometry), -output_* (files).\n\n";
 
-#include "sph_output.h"
+#include "sph_sim.h"
 #include "sph_probes.h"
 
 int main(int argc, char **argv)
@@ -16,7 +16,7 @@ int main(int argc, char **argv)
   if (!has_help) PetscCall(SimRun(sim));
   else { /* list the measurement options too */
     Probes pr;
-    PetscCall(ProbesSetFromOptions(sim, &pr));
+    PetscCall(ProbesSetFromOptions(sim->comm, &sim->par, &sim->scene, &pr));
     PetscCall(ProbesDestroy(&pr));
   }
   PetscCall(SimDestroy(&sim));

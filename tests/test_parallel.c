@@ -88,12 +88,16 @@ START_TEST(neighbours_match_brute_force)
     for (PetscInt k = 0; k < Ng; k++) { const PetscInt p = (PetscInt)gbuf[3 * k + 2]; all[2 * p] = gbuf[3 * k]; all[2 * p + 1] = gbuf[3 * k + 1]; }
     free(cnt); free(dsp); free(buf); free(gbuf);
   }
-  ck_assert(HaloExchange(&halo, &dec, n, x, v, rho, m, kind) == 0);
-  ck_assert(CellListBuild(&cl, &dec, n, x, v, rho, m, kind, &halo) == 0);
+  {
+    ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
+    ck_assert(HaloExchange(&halo, &dec, &own) == 0);
+  }
+  ck_assert(CellListBuild(&cl, &dec, n, x, halo.nghost, halo.ghost.x) == 0);
   {
     PetscInt  *count = calloc(cl.n, sizeof(PetscInt));
-    PetscReal *idsum = calloc(cl.n, sizeof(PetscReal)), *idsq = calloc(cl.n, sizeof(PetscReal));
-    CountCtx   c     = {count, idsum, idsq, cl.m};
+    PetscReal *idsum = calloc(cl.n, sizeof(PetscReal)), *idsq = calloc(cl.n, sizeof(PetscReal)), *id = malloc(sizeof(PetscReal) * (cl.n + 1));
+    for (PetscInt s = 0; s < cl.n; s++) id[s] = cl.src[s] < n ? m[cl.src[s]] : halo.ghost.m[cl.src[s] - n]; /* ghosts carry their id as mass */
+    CountCtx c = {count, idsum, idsq, id};
     CountAll(&cl, rc * rc, &c);
     for (PetscInt q = 0; q < n; q++) {
       const PetscInt s = cl.slot[q], id = (PetscInt)m[q];
@@ -106,7 +110,7 @@ START_TEST(neighbours_match_brute_force)
       }
       if (bc != count[s] || bs != idsum[s] || bq != idsq[s]) bad++;
     }
-    free(count); free(idsum); free(idsq);
+    free(count); free(idsum); free(idsq); free(id);
   }
   ck_assert_msg(AllTrue(bad == 0), "neighbour sets differ from brute force for %" PetscInt_FMT " particles on some rank", bad);
   free(all); free(x); free(v); free(rho); free(m); free(kind);
@@ -132,10 +136,10 @@ static void SmallDamBreak(const char *skin)
 /* Gathers (gid, x, y) of every particle to rank 0 of comm, sorted by gid. Returns the count on rank 0. */
 static PetscInt GatherById(Sim *sim, PetscReal **out)
 {
-  SimParticles P;
+  ParticleView P;
   PetscMPIInt  size, rank, mine, *cnt = NULL, *dsp = NULL;
   PetscReal   *buf, *g = NULL;
-  PetscInt     N = sim->nfluid + sim->nbound;
+  PetscInt     N = sim->mig.inv.nfluid + sim->mig.inv.nbound;
 
   MPI_Comm_size(sim->comm, &size);
   MPI_Comm_rank(sim->comm, &rank);
@@ -173,10 +177,10 @@ START_TEST(migration_conserves_particles)
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   SmallDamBreak("0.02"); /* a thin skin forces frequent migrations */
   ck_assert(SimCreate(PETSC_COMM_WORLD, &sim) == 0);
-  N0 = sim->nfluid + sim->nbound;
-  const PetscReal mass0 = sim->mass;
+  N0 = sim->mig.inv.nfluid + sim->mig.inv.nbound;
+  const PetscReal mass0 = sim->mig.inv.mass;
   for (int k = 0; k < 200; k++) ck_assert(SimStep(sim) == 0); /* SimStep itself errors if a migration changes the invariants */
-  ck_assert_msg(AllTrue(sim->nmigrate >= 5), "only %" PetscInt_FMT " migrations in 200 steps: the test did not exercise migration", sim->nmigrate);
+  ck_assert_msg(AllTrue(sim->mig.count >= 5), "only %" PetscInt_FMT " migrations in 200 steps: the test did not exercise migration", sim->mig.count);
   GatherById(sim, &s);
   if (!rank) {
     for (PetscInt k = 0; k < N0; k++) if (s[3 * k] != (PetscReal)k) nbad++;
@@ -184,7 +188,7 @@ START_TEST(migration_conserves_particles)
   }
   ck_assert_msg(AllTrue(nbad == 0), "%" PetscInt_FMT " global ids missing or duplicated after 200 steps", nbad);
   { /* recount from the particles themselves */
-    SimParticles P;
+    ParticleView P;
     PetscReal    lm[2] = {0, 0}, gm[2];
     SimGetParticles(sim, &P);
     for (PetscInt p = 0; p < P.n; p++) { lm[0] += P.m[p]; lm[1] += 1; }
@@ -219,7 +223,7 @@ START_TEST(rank_independence)
       maxd = PetscMax(maxd, PetscAbsReal(s[3 * k + 1] - r[3 * k + 1]));
       maxd = PetscMax(maxd, PetscAbsReal(s[3 * k + 2] - r[3 * k + 2]));
     }
-    PetscPrintf(PETSC_COMM_SELF, "rank independence (%d x %d ranks): max |x_P - x_1| / L = %.3e after 100 steps (t = %g s, %d migrations)\n", (int)sim->dec.pm, (int)sim->dec.pn, (double)(maxd / L), (double)sim->t, (int)sim->nmigrate);
+    PetscPrintf(PETSC_COMM_SELF, "rank independence (%d x %d ranks): max |x_P - x_1| / L = %.3e after 100 steps (t = %g s, %d migrations)\n", (int)sim->dec.pm, (int)sim->dec.pn, (double)(maxd / L), (double)sim->t, (int)sim->mig.count);
     free(s); free(r);
     ck_assert(SimDestroy(&ref) == 0);
   }

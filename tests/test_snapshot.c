@@ -37,13 +37,14 @@ int main(int argc, char **argv)
     p[i]         = 10.0 * (PetscReal)g;
     kind[i]      = (PetscInt)(g % 2);
   }
-  d.n    = n;
-  d.x    = x;
-  d.v    = v;
-  d.rho  = rho;
-  d.p    = p;
-  d.kind = kind;
-  d.gid  = gid;
+  d.n        = n;
+  d.x        = x;
+  d.nfield   = 5;
+  d.field[0] = (SnapshotField){"Velocity", 2, PETSC_REAL, v};
+  d.field[1] = (SnapshotField){"Density", 1, PETSC_REAL, rho};
+  d.field[2] = (SnapshotField){"Pressure", 1, PETSC_REAL, p};
+  d.field[3] = (SnapshotField){"Kind", 1, PETSC_INT, kind};
+  d.field[4] = (SnapshotField){"GlobalID", 1, PETSC_INT64, gid};
 
   PetscCall(SnapshotWriterCreate(PETSC_COMM_WORLD, dir, &w));
   for (PetscInt s = 0; s < 3; s++) {

@@ -3,42 +3,43 @@
 #include "sph_kernel.h"
 #include "sph_eos.h"
 
-static PetscErrorCode OpenCSV(Sim *sim, const char *name, FILE **f)
+static PetscErrorCode OpenCSV(const SPHParams *par, const char *name, FILE **f)
 {
   char path[PETSC_MAX_PATH_LEN];
 
   PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", sim->par.output_dir, name));
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", par->output_dir, name));
   *f = fopen(path, "w");
   PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ProbesSetFromOptions(Sim *sim, Probes *pr)
+PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const Scene *sc, Probes *pr)
 {
-  const Scene *sc = &sim->scene;
-  PetscBool    set;
+  PetscBool set;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(pr, sizeof(*pr)));
-  pr->interval  = sim->par.diag_interval;
+  pr->comm = comm;
+  PetscCallMPI(MPI_Comm_rank(comm, &pr->rank));
+  pr->interval  = par->diag_interval;
   pr->runup_max = -PETSC_MAX_REAL;
   pr->ngauge    = SPH_MAX_GAUGES;
   pr->nprobe    = 2 * SPH_MAX_GAUGES;
-  PetscOptionsBegin(sim->comm, NULL, "Measurements (CSV in -output_dir)", "sphwave");
+  PetscOptionsBegin(pr->comm, NULL, "Measurements (CSV in -output_dir)", "sphwave");
   PetscCall(PetscOptionsReal("-measure_interval", "Simulated time between samples of gauges, probes, forces, run-up and paddle (s); default: the diagnostics interval", "", pr->interval, &pr->interval, NULL));
   PetscCall(PetscOptionsRealArray("-gauge_x", "Wave gauges: free-surface elevation above the still water at these x (m), comma-separated", "", pr->gx, &pr->ngauge, &set));
   if (!set) pr->ngauge = 0;
   PetscCall(PetscOptionsRealArray("-probe_xy", "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure", "", pr->pxy, &pr->nprobe, &set));
   if (!set) pr->nprobe = 0;
   PetscOptionsEnd();
-  PetscCheck(pr->interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s", (double)pr->interval);
-  PetscCheck(pr->nprobe % 2 == 0, sim->comm, PETSC_ERR_ARG_WRONG, "-probe_xy takes x,y pairs (m); got %" PetscInt_FMT " numbers", pr->nprobe);
+  PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s", (double)pr->interval);
+  PetscCheck(pr->nprobe % 2 == 0, pr->comm, PETSC_ERR_ARG_WRONG, "-probe_xy takes x,y pairs (m); got %" PetscInt_FMT " numbers", pr->nprobe);
   pr->nprobe /= 2;
   for (PetscInt g = 0; g < pr->ngauge; g++)
-    PetscCheck(pr->gx[g] > sc->lo[0] && pr->gx[g] < sc->hi[0], sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-gauge_x %g is outside the domain (%g, %g) m", (double)pr->gx[g], (double)sc->lo[0], (double)sc->hi[0]);
+    PetscCheck(pr->gx[g] > sc->lo[0] && pr->gx[g] < sc->hi[0], pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-gauge_x %g is outside the domain (%g, %g) m", (double)pr->gx[g], (double)sc->lo[0], (double)sc->hi[0]);
   if (pr->ngauge) {
-    pr->dy = 0.25 * sim->par.dx;
+    pr->dy = 0.25 * par->dx;
     pr->y0 = sc->lo[1];
     pr->ny = (PetscInt)((sc->hi[1] - sc->lo[1]) / pr->dy) + 1;
     PetscCall(PetscMalloc2(pr->ngauge * pr->ny, &pr->phi, pr->ngauge * pr->ny, &pr->phig));
@@ -46,37 +47,35 @@ PetscErrorCode ProbesSetFromOptions(Sim *sim, Probes *pr)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ProbesCreate(Sim *sim, Probes *pr)
+PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc, Probes *pr)
 {
-  const Scene *sc = &sim->scene;
-
   PetscFunctionBeginUser;
-  PetscCall(ProbesSetFromOptions(sim, pr));
-  if (sim->rank) PetscFunctionReturn(0);
+  PetscCall(ProbesSetFromOptions(comm, par, sc, pr));
+  if (pr->rank) PetscFunctionReturn(0);
   if (pr->ngauge) {
-    PetscCall(OpenCSV(sim, "gauges.csv", &pr->fg));
+    PetscCall(OpenCSV(par, "gauges.csv", &pr->fg));
     fprintf(pr->fg, "t_s");
     for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->fg, ",eta_m_at_x_%.6g_m", (double)pr->gx[g]);
     fprintf(pr->fg, "\n");
   }
   if (pr->nprobe) {
-    PetscCall(OpenCSV(sim, "probes.csv", &pr->fp));
+    PetscCall(OpenCSV(par, "probes.csv", &pr->fp));
     fprintf(pr->fp, "t_s");
     for (PetscInt q = 0; q < pr->nprobe; q++) fprintf(pr->fp, ",p_Pa_at_x_%.6g_y_%.6g_m", (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1]);
     fprintf(pr->fp, "\n");
   }
   if (sc->nbody) {
-    PetscCall(OpenCSV(sim, "forces.csv", &pr->ff));
+    PetscCall(OpenCSV(par, "forces.csv", &pr->ff));
     fprintf(pr->ff, "t_s");
     for (PetscInt b = 0; b < sc->nbody; b++) fprintf(pr->ff, ",Fx_%s_N_per_m,Fy_%s_N_per_m", sc->body[b].name, sc->body[b].name);
     fprintf(pr->ff, "\n");
   }
   if (sc->has_beach) {
-    PetscCall(OpenCSV(sim, "runup.csv", &pr->fr));
+    PetscCall(OpenCSV(par, "runup.csv", &pr->fr));
     fprintf(pr->fr, "t_s,runup_m,x_m,max_runup_m\n");
   }
   if (sc->paddle) {
-    PetscCall(OpenCSV(sim, "paddle.csv", &pr->fw));
+    PetscCall(OpenCSV(par, "paddle.csv", &pr->fw));
     fprintf(pr->fw, "t_s,X_m,V_m_s,Fx_N_per_m,Fy_N_per_m\n");
   }
   PetscFunctionReturn(0);
@@ -107,19 +106,15 @@ static PetscReal GaugeSurface(const PetscReal *phi, PetscInt ny, PetscReal y0, P
   return y0 + (k + (phi[k] - 0.5) / (phi[k] - phi[k + 1])) * dy;
 }
 
-PetscErrorCode ProbesSample(Sim *sim, Probes *pr)
+PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParams *par, Scene *sc, PetscReal t, const PetscReal F[][2])
 {
-  SimParticles    P;
-  const Scene    *sc = &sim->scene;
-  const SPHParams *par = &sim->par;
+  const ParticleView P = *view;
   const PetscReal h = par->h, rc = 2.0 * h;
   PetscReal       pl[2 * SPH_MAX_GAUGES], pg[2 * SPH_MAX_GAUGES], rl[2] = {-PETSC_MAX_REAL, 0}, rg[2];
-  PetscReal       F[SPH_MAX_BODIES][2];
 
   PetscFunctionBeginUser;
   PetscCall(PetscArrayzero(pl, 2 * SPH_MAX_GAUGES));
   if (pr->ngauge) PetscCall(PetscArrayzero(pr->phi, pr->ngauge * pr->ny));
-  PetscCall(SimGetParticles(sim, &P));
   for (PetscInt p = 0; p < P.n; p++) {
     if (P.kind[p] != SPH_KIND_FLUID) continue;
     const PetscReal x = P.x[2 * p], y = P.x[2 * p + 1], V = P.m[p] / P.rho[p];
@@ -149,46 +144,44 @@ PetscErrorCode ProbesSample(Sim *sim, Probes *pr)
       if (dn <= 2.0 * par->dx && y > rl[0]) { rl[0] = y; rl[1] = x; }
     }
   }
-  PetscCall(SimRestoreParticles(sim, &P));
-  if (pr->ngauge) PetscCallMPI(MPI_Reduce(pr->phi, pr->phig, (PetscMPIInt)(pr->ngauge * pr->ny), MPIU_REAL, MPI_SUM, 0, sim->comm));
-  if (pr->nprobe) PetscCallMPI(MPI_Reduce(pl, pg, (PetscMPIInt)(2 * pr->nprobe), MPIU_REAL, MPI_SUM, 0, sim->comm));
+  if (pr->ngauge) PetscCallMPI(MPI_Reduce(pr->phi, pr->phig, (PetscMPIInt)(pr->ngauge * pr->ny), MPIU_REAL, MPI_SUM, 0, pr->comm));
+  if (pr->nprobe) PetscCallMPI(MPI_Reduce(pl, pg, (PetscMPIInt)(2 * pr->nprobe), MPIU_REAL, MPI_SUM, 0, pr->comm));
   if (sc->has_beach) { /* highest wet point, then its x (largest x among ranks that hold it) */
-    PetscCallMPI(MPI_Allreduce(&rl[0], &rg[0], 1, MPIU_REAL, MPI_MAX, sim->comm));
+    PetscCallMPI(MPI_Allreduce(&rl[0], &rg[0], 1, MPIU_REAL, MPI_MAX, pr->comm));
     rl[1] = rl[0] == rg[0] ? rl[1] : -PETSC_MAX_REAL;
-    PetscCallMPI(MPI_Allreduce(&rl[1], &rg[1], 1, MPIU_REAL, MPI_MAX, sim->comm));
+    PetscCallMPI(MPI_Allreduce(&rl[1], &rg[1], 1, MPIU_REAL, MPI_MAX, pr->comm));
   }
-  if (sc->nbody) PetscCall(SimBodyForces(sim, F));
-  if (sim->rank) PetscFunctionReturn(0);
+  if (pr->rank) PetscFunctionReturn(0);
   if (pr->fg) {
-    fprintf(pr->fg, "%.8e", (double)sim->t);
+    fprintf(pr->fg, "%.8e", (double)t);
     for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->fg, ",%.10e", (double)(GaugeSurface(&pr->phig[g * pr->ny], pr->ny, pr->y0, pr->dy) - sc->still_level));
     fprintf(pr->fg, "\n");
     fflush(pr->fg);
   }
   if (pr->fp) {
-    fprintf(pr->fp, "%.8e", (double)sim->t);
+    fprintf(pr->fp, "%.8e", (double)t);
     /* a probe that sees less than a tenth of a full kernel of fluid is dry */
     for (PetscInt q = 0; q < pr->nprobe; q++) fprintf(pr->fp, ",%.10e", pg[2 * q + 1] > 0.1 ? (double)(pg[2 * q] / pg[2 * q + 1]) : 0.0);
     fprintf(pr->fp, "\n");
     fflush(pr->fp);
   }
   if (pr->ff) {
-    fprintf(pr->ff, "%.8e", (double)sim->t);
+    fprintf(pr->ff, "%.8e", (double)t);
     for (PetscInt b = 0; b < sc->nbody; b++) fprintf(pr->ff, ",%.10e,%.10e", (double)F[b][0], (double)F[b][1]);
     fprintf(pr->ff, "\n");
     fflush(pr->ff);
   }
   if (pr->fr) {
     /* the top of the highest particle (centre + dx/2), so that still water reads 0 */
-    const PetscReal R = rg[0] > -PETSC_MAX_REAL ? rg[0] + 0.5 * sim->par.dx - sc->still_level : NAN;
+    const PetscReal R = rg[0] > -PETSC_MAX_REAL ? rg[0] + 0.5 * par->dx - sc->still_level : NAN;
     if (R > pr->runup_max) pr->runup_max = R;
-    fprintf(pr->fr, "%.8e,%.10e,%.10e,%.10e\n", (double)sim->t, (double)R, (double)rg[1], (double)pr->runup_max);
+    fprintf(pr->fr, "%.8e,%.10e,%.10e,%.10e\n", (double)t, (double)R, (double)rg[1], (double)pr->runup_max);
     fflush(pr->fr);
   }
   if (pr->fw) {
     PetscReal X, V;
-    PetscCall(sc->paddle((Scene *)sc, sim->t, &X, &V));
-    fprintf(pr->fw, "%.8e,%.10e,%.10e,%.10e,%.10e\n", (double)sim->t, (double)X, (double)V, sc->paddle_body >= 0 ? (double)F[sc->paddle_body][0] : 0.0, sc->paddle_body >= 0 ? (double)F[sc->paddle_body][1] : 0.0);
+    PetscCall(sc->paddle(sc, t, &X, &V));
+    fprintf(pr->fw, "%.8e,%.10e,%.10e,%.10e,%.10e\n", (double)t, (double)X, (double)V, sc->paddle_body >= 0 ? (double)F[sc->paddle_body][0] : 0.0, sc->paddle_body >= 0 ? (double)F[sc->paddle_body][1] : 0.0);
     fflush(pr->fw);
   }
   PetscFunctionReturn(0);

@@ -139,20 +139,8 @@ static PetscErrorCode WriteXmfFile(SnapshotWriter w)
 }
 
 /* Rank 0: append the <Grid> of one snapshot to the in-memory collection. */
-static PetscErrorCode GridsAddSnapshot(SnapshotWriter w, const char h5name[], const char grp[], double time, long long N)
+static PetscErrorCode GridsAddSnapshot(SnapshotWriter w, const char h5name[], const char grp[], double time, long long N, const SnapshotData *d)
 {
-  static const struct {
-    const char *name, *atype, *ntype;
-    int         prec, ncomp;
-  } attr[] = {
-    {"Velocity", "Vector", "Float", 8, 3},
-    {"Density",  "Scalar", "Float", 8, 1},
-    {"Pressure", "Scalar", "Float", 8, 1},
-    {"Kind",     "Scalar", "Int",   4, 1},
-    {"GlobalID", "Scalar", "Int",   8, 1},
-    {"Rank",     "Scalar", "Int",   4, 1},
-  };
-
   PetscFunctionBeginUser;
   PetscCall(GridsAppend(w, "   <Grid Name=\"%s\" GridType=\"Uniform\">\n", grp + 1));
   PetscCall(GridsAppend(w, "    <Time Value=\"%.17g\"/>\n", time));
@@ -161,12 +149,16 @@ static PetscErrorCode GridsAddSnapshot(SnapshotWriter w, const char h5name[], co
   PetscCall(GridsAppend(w, "    <Geometry GeometryType=\"XYZ\">\n"));
   PetscCall(GridsAppend(w, "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/Coordinates</DataItem>\n", N, h5name, grp));
   PetscCall(GridsAppend(w, "    </Geometry>\n"));
-  for (size_t i = 0; i < sizeof(attr) / sizeof(attr[0]); i++) {
-    char dims[64];
-    if (attr[i].ncomp > 1) PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld %d", N, attr[i].ncomp));
+  for (PetscInt i = 0; i <= d->nfield; i++) { /* the fields, then Rank */
+    const char     *name  = i < d->nfield ? d->field[i].name : "Rank";
+    const PetscBool vec   = i < d->nfield && d->field[i].bs > 1;
+    const PetscBool real  = i < d->nfield && d->field[i].type == PETSC_REAL;
+    const int       prec  = real || (i < d->nfield && d->field[i].type == PETSC_INT64) ? 8 : 4;
+    char            dims[64];
+    if (vec) PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld 3", N));
     else PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld", N));
-    PetscCall(GridsAppend(w, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", attr[i].name, attr[i].atype));
-    PetscCall(GridsAppend(w, "     <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:%s/%s</DataItem>\n", dims, attr[i].ntype, attr[i].prec, h5name, grp, attr[i].name));
+    PetscCall(GridsAppend(w, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", name, vec ? "Vector" : "Scalar"));
+    PetscCall(GridsAppend(w, "     <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:%s/%s</DataItem>\n", dims, real ? "Float" : "Int", prec, h5name, grp, name));
     PetscCall(GridsAppend(w, "    </Attribute>\n"));
   }
   PetscCall(GridsAppend(w, "   </Grid>\n"));
@@ -279,7 +271,13 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
   PetscCheck(index >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Snapshot index %" PetscInt_FMT " is negative", index);
   PetscCheck(d->n >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Local particle count %" PetscInt_FMT " is negative", d->n);
   /* Arrays may be NULL only on ranks without particles; catch it here rather than as a segfault while packing. */
-  PetscCheck(d->n == 0 || (d->x && d->v && d->rho && d->p && d->kind && d->gid), PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "SnapshotData has NULL arrays for %" PetscInt_FMT " particles", d->n);
+  PetscCheck(d->nfield >= 0 && d->nfield <= SNAPSHOT_MAX_FIELDS, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "SnapshotData has %" PetscInt_FMT " fields (at most %d)", d->nfield, SNAPSHOT_MAX_FIELDS);
+  PetscCheck(d->n == 0 || d->x, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "SnapshotData has no positions for %" PetscInt_FMT " particles", d->n);
+  for (PetscInt i = 0; i < d->nfield; i++) {
+    const SnapshotField *fl = &d->field[i];
+    PetscCheck(d->n == 0 || fl->data, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "Snapshot field %s is NULL for %" PetscInt_FMT " particles", fl->name, d->n);
+    PetscCheck((fl->type == PETSC_REAL && (fl->bs == 1 || fl->bs == 2)) || ((fl->type == PETSC_INT || fl->type == PETSC_INT64) && fl->bs == 1), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "Snapshot field %s: only real scalars and 2-vectors and integer scalars are written", fl->name);
+  }
   nloc = (int64_t)d->n;
   PetscCallMPI(MPI_Exscan(&nloc, &off, 1, MPI_INT64_T, MPI_SUM, w->comm));
   if (rank == 0) off = 0; /* MPI_Exscan leaves rank 0's result undefined */
@@ -313,18 +311,25 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
 
   Pad3(w->buf3, d->x, d->n);
   PetscCall(WriteDataset(grp, dxpl, "Coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->buf3));
-  Pad3(w->buf3, d->v, d->n);
-  PetscCall(WriteDataset(grp, dxpl, "Velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->buf3));
-  PetscCall(WriteRealScalar(w, grp, dxpl, "Density", d->rho, d->n, (hsize_t)N, (hsize_t)off));
-  PetscCall(WriteRealScalar(w, grp, dxpl, "Pressure", d->p, d->n, (hsize_t)N, (hsize_t)off));
+  for (PetscInt i = 0; i < d->nfield; i++) {
+    const SnapshotField *fl = &d->field[i];
+    if (fl->type == PETSC_REAL && fl->bs == 2) {
+      Pad3(w->buf3, (const PetscReal *)fl->data, d->n);
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->buf3));
+    } else if (fl->type == PETSC_REAL) {
+      PetscCall(WriteRealScalar(w, grp, dxpl, fl->name, (const PetscReal *)fl->data, d->n, (hsize_t)N, (hsize_t)off));
+    } else if (fl->type == PETSC_INT64) {
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I64LE, H5T_NATIVE_INT64, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, fl->data));
+    } else {
 #if defined(PETSC_USE_64BIT_INDICES)
-  for (PetscInt i = 0; i < d->n; i++) w->ibuf[i] = (int32_t)d->kind[i];
-  PetscCall(WriteDataset(grp, dxpl, "Kind", H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->ibuf));
+      for (PetscInt k = 0; k < d->n; k++) w->ibuf[k] = (int32_t)((const PetscInt *)fl->data)[k];
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->ibuf));
 #else
-  /* PetscInt is a plain int here, which is what H5T_NATIVE_INT describes: no copy needed. */
-  PetscCall(WriteDataset(grp, dxpl, "Kind", H5T_STD_I32LE, H5T_NATIVE_INT, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, d->kind));
+      /* PetscInt is a plain int here, which is what H5T_NATIVE_INT describes: no copy needed. */
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I32LE, H5T_NATIVE_INT, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, fl->data));
 #endif
-  PetscCall(WriteDataset(grp, dxpl, "GlobalID", H5T_STD_I64LE, H5T_NATIVE_INT64, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, d->gid));
+    }
+  }
   for (PetscInt i = 0; i < d->n; i++) w->ibuf[i] = (int32_t)rank;
   PetscCall(WriteDataset(grp, dxpl, "Rank", H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->ibuf));
 
@@ -333,7 +338,7 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
   H5CHK(H5Fclose(f)); /* collective; the .h5 is complete on disk before the .xmf can reference it */
 
   if (rank == 0) {
-    ierr0 = GridsAddSnapshot(w, h5name, grpname, t, (long long)N);
+    ierr0 = GridsAddSnapshot(w, h5name, grpname, t, (long long)N, d);
     if (!ierr0) ierr0 = WriteXmfFile(w);
   }
   /* Keep ranks in agreement about failure so the caller's error path is collective too. */

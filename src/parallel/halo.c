@@ -1,5 +1,6 @@
 /* Ghost exchange: copies of owned particles within the ghost radius of each neighbour's box, sent point to point.
    Messages are tagged by direction, so they pair up even if one rank is a neighbour in several directions. */
+#include <string.h>
 #include "sph_parallel.h"
 
 PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, Halo *halo)
@@ -8,6 +9,13 @@ PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, Halo *halo)
   PetscCall(PetscMemzero(halo, sizeof(*halo)));
   PetscCallMPI(MPI_Comm_dup(comm, &halo->comm));
   halo->radius = radius;
+  for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
+    const ParticleField *f = &SPHParticleFields[k];
+    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    halo->recoff[k] = halo->recsize;
+    halo->recsize += ParticleFieldSize(f);
+  }
+  halo->recsize = (halo->recsize + 7) / 8 * 8; /* records stay 8-byte aligned */
   PetscFunctionReturn(0);
 }
 
@@ -17,7 +25,9 @@ PetscErrorCode HaloDestroy(Halo *halo)
   PetscCall(PetscFree(halo->sbuf));
   PetscCall(PetscFree(halo->sidx));
   PetscCall(PetscFree(halo->svals));
+  PetscCall(PetscFree(halo->rvals));
   PetscCall(PetscFree(halo->rbuf));
+  for (PetscInt k = 0; k < SPHParticleNumFields; k++) PetscCall(PetscFree(*ParticleFieldSlot(&halo->ghost, &SPHParticleFields[k])));
   if (halo->comm != MPI_COMM_NULL) PetscCallMPI(MPI_Comm_free(&halo->comm));
   PetscFunctionReturn(0);
 }
@@ -30,18 +40,58 @@ static inline PetscBool WithinBox(const PetscReal b[4], PetscReal x, PetscReal y
 }
 
 /* Grows a buffer only when it is too small, so the step loop does not allocate once sizes have settled. */
-static PetscErrorCode Reserve(GhostRecord **buf, PetscInt *cap, PetscInt need)
+static PetscErrorCode Reserve(char **buf, PetscInt *cap, PetscInt need, size_t recsize)
 {
   PetscFunctionBeginUser;
   if (need <= *cap) PetscFunctionReturn(0);
   PetscCall(PetscFree(*buf));
   *cap = need + need / 4 + 64;
-  PetscCall(PetscMalloc1(*cap, buf));
+  PetscCall(PetscMalloc((size_t)*cap * recsize, buf));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscReal *v, const PetscReal *rho, const PetscReal *m, const PetscInt *kind)
+/* Copies particle p of every ghost field of P into a record, or back (unpack). */
+static inline void PackRecord(const Halo *halo, const ParticleView *P, PetscInt p, char *rec)
 {
+  for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
+    const ParticleField *f = &SPHParticleFields[k];
+    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    const size_t sz = ParticleFieldSize(f);
+    memcpy(rec + halo->recoff[k], (const char *)ParticleFieldArray(P, f) + (size_t)p * sz, sz);
+  }
+}
+
+static inline void UnpackRecord(const Halo *halo, const char *rec, ParticleView *P, PetscInt p)
+{
+  for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
+    const ParticleField *f = &SPHParticleFields[k];
+    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    const size_t sz = ParticleFieldSize(f);
+    memcpy((char *)ParticleFieldArray(P, f) + (size_t)p * sz, rec + halo->recoff[k], sz);
+  }
+}
+
+/* Ghost arrays of the view, grown only when the ghost count grows. */
+static PetscErrorCode ReserveGhosts(Halo *halo, PetscInt n)
+{
+  PetscFunctionBeginUser;
+  halo->ghost.comm = halo->comm;
+  halo->ghost.n    = n;
+  if (n <= halo->cap_ghost) PetscFunctionReturn(0);
+  halo->cap_ghost = n + n / 4 + 64;
+  for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
+    const ParticleField *f = &SPHParticleFields[k];
+    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    PetscCall(PetscFree(*ParticleFieldSlot(&halo->ghost, f)));
+    PetscCall(PetscMalloc((size_t)halo->cap_ghost * ParticleFieldSize(f), ParticleFieldSlot(&halo->ghost, f)));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P)
+{
+  const PetscInt   n = P->n;
+  const PetscReal *x = P->x;
   const PetscReal r2 = halo->radius * halo->radius;
   const PetscReal *own = dec->box[4];
   PetscInt        soff[10], roff[10], total = 0;
@@ -61,7 +111,7 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, PetscInt n, const Pet
   for (int k = 0; k < 9; k++) soff[k + 1] = soff[k] + halo->nsend[k];
   if (soff[9] > halo->cap_send) {
     PetscCall(PetscFree(halo->sidx));
-    PetscCall(Reserve(&halo->sbuf, &halo->cap_send, soff[9]));
+    PetscCall(Reserve(&halo->sbuf, &halo->cap_send, soff[9], halo->recsize));
     PetscCall(PetscMalloc1(halo->cap_send, &halo->sidx));
   }
   /* pass 2: pack by direction */
@@ -74,8 +124,7 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, PetscInt n, const Pet
       for (int k = 0; k < 9; k++) {
         if (k == 4 || dec->nb[k] < 0 || !WithinBox(dec->box[k], px, py, r2)) continue;
         halo->sidx[fill[k]] = p;
-        GhostRecord *g      = &halo->sbuf[fill[k]++];
-        g->x = px; g->y = py; g->vx = v[2 * p]; g->vy = v[2 * p + 1]; g->rho = rho[p]; g->m = m[p]; g->kind = kind[p];
+        PackRecord(halo, P, p, halo->sbuf + (size_t)fill[k]++ * halo->recsize);
       }
     }
   }
@@ -93,22 +142,24 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, PetscInt n, const Pet
   roff[0] = 0;
   for (int k = 0; k < 9; k++) roff[k + 1] = roff[k] + halo->nrecv[k];
   total = roff[9];
-  PetscCall(Reserve(&halo->rbuf, &halo->cap_recv, total));
+  PetscCall(Reserve(&halo->rbuf, &halo->cap_recv, total, halo->recsize));
   nreq = 0;
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
-    PetscCallMPI(MPI_Irecv(halo->rbuf + roff[k], (PetscMPIInt)(halo->nrecv[k] * sizeof(GhostRecord)), MPI_BYTE, dec->nb[k], 16 + 8 - k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nrecv[k] * halo->recsize), MPI_BYTE, dec->nb[k], 16 + 8 - k, halo->comm, &req[nreq++]));
   }
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
-    PetscCallMPI(MPI_Isend(halo->sbuf + soff[k], (PetscMPIInt)(halo->nsend[k] * sizeof(GhostRecord)), MPI_BYTE, dec->nb[k], 16 + k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nsend[k] * halo->recsize), MPI_BYTE, dec->nb[k], 16 + k, halo->comm, &req[nreq++]));
   }
   PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
   halo->nghost = total;
+  PetscCall(ReserveGhosts(halo, total));
+  for (PetscInt g = 0; g < total; g++) UnpackRecord(halo, halo->rbuf + (size_t)g * halo->recsize, &halo->ghost, g);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode HaloExchangeValues(Halo *halo, const Decomp *dec, PetscInt nc, const PetscReal *vals, PetscReal *out)
+PetscErrorCode HaloUpdateSlots(Halo *halo, const Decomp *dec, const CellList *cl, PetscInt nc, PetscReal *byslot)
 {
   PetscInt    soff[10], roff[10];
   MPI_Request req[16];
@@ -125,16 +176,23 @@ PetscErrorCode HaloExchangeValues(Halo *halo, const Decomp *dec, PetscInt nc, co
     halo->cap_vals = nc * soff[9] + nc * soff[9] / 4 + 64;
     PetscCall(PetscMalloc1(halo->cap_vals, &halo->svals));
   }
+  if (nc * roff[9] > halo->cap_rvals) {
+    PetscCall(PetscFree(halo->rvals));
+    halo->cap_rvals = nc * roff[9] + nc * roff[9] / 4 + 64;
+    PetscCall(PetscMalloc1(halo->cap_rvals, &halo->rvals));
+  }
   for (PetscInt r = 0; r < soff[9]; r++)
-    for (PetscInt c = 0; c < nc; c++) halo->svals[nc * r + c] = vals[nc * halo->sidx[r] + c];
+    for (PetscInt c = 0; c < nc; c++) halo->svals[nc * r + c] = byslot[nc * cl->slot[halo->sidx[r]] + c];
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
-    PetscCallMPI(MPI_Irecv(out + nc * roff[k], (PetscMPIInt)(nc * halo->nrecv[k]), MPIU_REAL, dec->nb[k], 32 + 8 - k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Irecv(halo->rvals + nc * roff[k], (PetscMPIInt)(nc * halo->nrecv[k]), MPIU_REAL, dec->nb[k], 32 + 8 - k, halo->comm, &req[nreq++]));
   }
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
     PetscCallMPI(MPI_Isend(halo->svals + nc * soff[k], (PetscMPIInt)(nc * halo->nsend[k]), MPIU_REAL, dec->nb[k], 32 + k, halo->comm, &req[nreq++]));
   }
   PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
+  for (PetscInt g = 0; g < roff[9]; g++)
+    for (PetscInt c = 0; c < nc; c++) byslot[nc * cl->slot[cl->nowned + g] + c] = halo->rvals[nc * g + c];
   PetscFunctionReturn(0);
 }

@@ -1,5 +1,38 @@
+#include <stddef.h>
 #include "sph_params.h"
 #include "sph_eos.h"
+
+#define ENTRY(opt, member, type, help) {opt, #member, type, offsetof(SPHParams, member), sizeof(((SPHParams *)0)->member), help}
+const SPHParamEntry SPHParamTable[] = {
+  ENTRY("-sph_dx", dx, SPH_PARAM_REAL, "Particle spacing (m); required by every scene"),
+  ENTRY("-sph_hcoef", hcoef, SPH_PARAM_REAL, "Smoothing length h = hcoef * dx (1)"),
+  ENTRY(NULL, h, SPH_PARAM_REAL, "smoothing length (m)"),
+  ENTRY("-sph_skin", skin, SPH_PARAM_REAL, "Cell skin as a fraction of 2h: migration only after a particle moved skin*h (1)"),
+  ENTRY("-sph_rho0", rho0, SPH_PARAM_REAL, "Reference density rho0 (kg/m^3)"),
+  ENTRY("-sph_gamma", gamma, SPH_PARAM_REAL, "Tait exponent gamma (1)"),
+  ENTRY("-sph_bcoef", bcoef, SPH_PARAM_REAL, "Tait coefficient: B = bcoef rho0 g H / gamma (1)"),
+  ENTRY("-sph_g", g, SPH_PARAM_REAL, "Gravity (m/s^2)"),
+  ENTRY(NULL, H, SPH_PARAM_REAL, "representative depth (m)"),
+  ENTRY(NULL, B, SPH_PARAM_REAL, "Tait B (Pa)"),
+  ENTRY(NULL, c0, SPH_PARAM_REAL, "sound speed (m/s)"),
+  ENTRY("-sph_alpha", alpha, SPH_PARAM_REAL, "Artificial viscosity alpha (1); alpha = beta = 0 skips the term"),
+  ENTRY("-sph_beta", beta, SPH_PARAM_REAL, "Artificial viscosity beta (1)"),
+  ENTRY("-sph_visc_boundary", visc_boundary, SPH_PARAM_REAL, "Factor in [0, 1] on the artificial viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls (no wall boundary layer)"),
+  ENTRY("-sph_delta", delta, SPH_PARAM_REAL, "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)"),
+  ENTRY("-sph_delta_hydrostatic", delta_hydrostatic, SPH_PARAM_BOOL, "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)"),
+  ENTRY("-sph_kgc", kgc, SPH_PARAM_BOOL, "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme"),
+  ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1)"),
+  ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
+  ENTRY("-sph_cfl", cfl, SPH_PARAM_REAL, "Time-step factor on Monaghan's force and acoustic criteria (1)"),
+  ENTRY("-sph_tfinal", tfinal, SPH_PARAM_REAL, "End time (s)"),
+  ENTRY("-sph_max_steps", max_steps, SPH_PARAM_INT, "Stop after this many steps; -1 for no limit (1)"),
+  ENTRY("-output_dir", output_dir, SPH_PARAM_STRING, "Output directory, created if missing"),
+  ENTRY("-output_interval", output_interval, SPH_PARAM_REAL, "Simulated time between snapshots (s); 0 writes none"),
+  ENTRY("-output_diag_interval", diag_interval, SPH_PARAM_REAL, "Simulated time between diagnostics.csv rows (s); default: the snapshot interval, or tfinal/100"),
+  ENTRY("-quiet", quiet, SPH_PARAM_BOOL, "Silence the progress line"),
+};
+#undef ENTRY
+const PetscInt SPHParamTableSize = (PetscInt)(sizeof(SPHParamTable) / sizeof(SPHParamTable[0]));
 
 PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
 {
@@ -27,28 +60,17 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->quiet           = PETSC_FALSE;
   PetscCall(PetscStrcpy(par->output_dir, "output"));
   PetscOptionsBegin(comm, NULL, "SPH scheme (Dalrymple & Knio 2001 / Monaghan 1994)", "sphwave");
-  PetscCall(PetscOptionsReal("-sph_dx", "Particle spacing (m); required by every scene", "", par->dx, &par->dx, NULL));
-  PetscCall(PetscOptionsReal("-sph_hcoef", "Smoothing length h = hcoef * dx (1)", "", par->hcoef, &par->hcoef, NULL));
-  PetscCall(PetscOptionsReal("-sph_skin", "Cell skin as a fraction of 2h: migration only after a particle moved skin*h (1)", "", par->skin, &par->skin, NULL));
-  PetscCall(PetscOptionsReal("-sph_rho0", "Reference density rho0 (kg/m^3)", "", par->rho0, &par->rho0, NULL));
-  PetscCall(PetscOptionsReal("-sph_gamma", "Tait exponent gamma (1)", "", par->gamma, &par->gamma, NULL));
-  PetscCall(PetscOptionsReal("-sph_bcoef", "Tait coefficient: B = bcoef rho0 g H / gamma (1)", "", par->bcoef, &par->bcoef, NULL));
-  PetscCall(PetscOptionsReal("-sph_g", "Gravity (m/s^2)", "", par->g, &par->g, NULL));
-  PetscCall(PetscOptionsReal("-sph_alpha", "Artificial viscosity alpha (1); alpha = beta = 0 skips the term", "", par->alpha, &par->alpha, NULL));
-  PetscCall(PetscOptionsReal("-sph_beta", "Artificial viscosity beta (1)", "", par->beta, &par->beta, NULL));
-  PetscCall(PetscOptionsReal("-sph_visc_boundary", "Factor in [0, 1] on the artificial viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls (no wall boundary layer)", "", par->visc_boundary, &par->visc_boundary, NULL));
-  PetscCall(PetscOptionsReal("-sph_delta", "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)", "", par->delta, &par->delta, NULL));
-  PetscCall(PetscOptionsBool("-sph_delta_hydrostatic", "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)", "", par->delta_hydrostatic, &par->delta_hydrostatic, NULL));
-  PetscCall(PetscOptionsBool("-sph_kgc", "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme", "", par->kgc, &par->kgc, NULL));
-  PetscCall(PetscOptionsInt("-sph_wall_rows", "Rows of fixed boundary particles on every wall (1)", "", par->wall_rows, &par->wall_rows, NULL));
-  PetscCall(PetscOptionsBool("-sph_boundary_clamp", "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)", "", par->boundary_clamp, &par->boundary_clamp, NULL));
-  PetscCall(PetscOptionsReal("-sph_cfl", "Time-step factor on Monaghan's force and acoustic criteria (1)", "", par->cfl, &par->cfl, NULL));
-  PetscCall(PetscOptionsReal("-sph_tfinal", "End time (s)", "", par->tfinal, &par->tfinal, NULL));
-  PetscCall(PetscOptionsInt("-sph_max_steps", "Stop after this many steps; -1 for no limit (1)", "", par->max_steps, &par->max_steps, NULL));
-  PetscCall(PetscOptionsString("-output_dir", "Output directory, created if missing", "", par->output_dir, par->output_dir, sizeof(par->output_dir), NULL));
-  PetscCall(PetscOptionsReal("-output_interval", "Simulated time between snapshots (s); 0 writes none", "", par->output_interval, &par->output_interval, NULL));
-  PetscCall(PetscOptionsReal("-output_diag_interval", "Simulated time between diagnostics.csv rows (s); default: the snapshot interval, or tfinal/100", "", par->diag_interval, &par->diag_interval, NULL));
-  PetscCall(PetscOptionsBool("-quiet", "Silence the progress line", "", par->quiet, &par->quiet, NULL));
+  for (PetscInt k = 0; k < SPHParamTableSize; k++) {
+    const SPHParamEntry *e = &SPHParamTable[k];
+    void                *v = (char *)par + e->offset;
+    if (!e->option) continue;
+    switch (e->type) {
+    case SPH_PARAM_REAL: PetscCall(PetscOptionsReal(e->option, e->help, "", *(PetscReal *)v, (PetscReal *)v, NULL)); break;
+    case SPH_PARAM_INT: PetscCall(PetscOptionsInt(e->option, e->help, "", *(PetscInt *)v, (PetscInt *)v, NULL)); break;
+    case SPH_PARAM_BOOL: PetscCall(PetscOptionsBool(e->option, e->help, "", *(PetscBool *)v, (PetscBool *)v, NULL)); break;
+    case SPH_PARAM_STRING: PetscCall(PetscOptionsString(e->option, e->help, "", (char *)v, (char *)v, e->size, NULL)); break;
+    }
+  }
   PetscOptionsEnd();
   {
     PetscBool help = PETSC_FALSE;
@@ -78,6 +100,7 @@ PetscErrorCode SPHParamsSetDepth(SPHParams *par, PetscReal H)
 {
   PetscFunctionBeginUser;
   PetscCheck(H > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Representative depth H = %g must be > 0 m", (double)H);
+  par->H  = H;
   par->B  = sph_eos_tait_b(par->bcoef, par->rho0, par->g > 0 ? par->g : 9.81, H, par->gamma);
   par->c0 = sph_eos_sound_speed(par->rho0, par->rho0, par->B, par->gamma);
   PetscFunctionReturn(0);

@@ -1,6 +1,6 @@
 /* Dam break of Martin & Moyce (1952): a column a wide and n^2 a high (n^2 = 2 by default) against the back wall,
    collapsing along a dry bed. Writes the surge front as front.csv: t, x_front, T = t sqrt(2g/a), Z = x_front/a. */
-#include "sph_sim.h"
+#include "sph_scene.h"
 
 typedef struct {
   TankGeometry tank;
@@ -26,29 +26,28 @@ static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSi
 
 /* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0; particles
    that splashed over the end wall do not count. */
-static PetscErrorCode DamBreakMonitor(Scene *scene, Sim *sim, PetscBool final)
+static PetscErrorCode DamBreakMonitor(Scene *scene, const SPHParams *par, const ParticleView *P, PetscReal t, PetscBool final)
 {
   DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
-  SimParticles P;
   PetscReal    loc = -PETSC_MAX_REAL, xf;
+  PetscMPIInt  rank;
 
   PetscFunctionBeginUser;
   (void)final;
-  PetscCall(SimGetParticles(sim, &P));
-  for (PetscInt p = 0; p < P.n; p++)
-    if (P.kind[p] == SPH_KIND_FLUID && P.x[2 * p] <= scene->tank_hi[0] && P.x[2 * p] > loc) loc = P.x[2 * p];
-  PetscCall(SimRestoreParticles(sim, &P));
-  PetscCallMPI(MPI_Allreduce(&loc, &xf, 1, MPIU_REAL, MPI_MAX, sim->comm));
-  xf += 0.5 * sim->par.dx;
-  if (sim->rank == 0) {
+  for (PetscInt p = 0; p < P->n; p++)
+    if (P->kind[p] == SPH_KIND_FLUID && P->x[2 * p] <= scene->tank_hi[0] && P->x[2 * p] > loc) loc = P->x[2 * p];
+  PetscCallMPI(MPI_Allreduce(&loc, &xf, 1, MPIU_REAL, MPI_MAX, P->comm));
+  PetscCallMPI(MPI_Comm_rank(P->comm, &rank));
+  xf += 0.5 * par->dx;
+  if (rank == 0) {
     if (!c->front) {
       char path[PETSC_MAX_PATH_LEN];
-      PetscCall(PetscSNPrintf(path, sizeof(path), "%s/front.csv", sim->par.output_dir));
+      PetscCall(PetscSNPrintf(path, sizeof(path), "%s/front.csv", par->output_dir));
       c->front = fopen(path, "w");
       PetscCheck(c->front, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
       fprintf(c->front, "t,x_front,T,Z\n");
     }
-    fprintf(c->front, "%.8e,%.8e,%.6f,%.6f\n", (double)sim->t, (double)xf, (double)(sim->t * PetscSqrtReal(2.0 * sim->par.g / c->a)), (double)(xf / c->a));
+    fprintf(c->front, "%.8e,%.8e,%.6f,%.6f\n", (double)t, (double)xf, (double)(t * PetscSqrtReal(2.0 * par->g / c->a)), (double)(xf / c->a));
     fflush(c->front);
   }
   PetscFunctionReturn(0);

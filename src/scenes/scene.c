@@ -1,44 +1,69 @@
 /* Scene registry: -scene NAME picks a builder; everything else about a scene comes from its options. */
 #include "sph_scene.h"
 
+/* The scenes: adding one is its builder file and one row here. */
 typedef PetscErrorCode (*SceneBuilder)(MPI_Comm, const SPHParams *, Scene *);
-static const char *const   scene_names[] = {"dambreak", "still", "flume"};
-static const SceneBuilder scene_builders[] = {SceneCreate_DamBreak, SceneCreate_Still, SceneCreate_Flume};
+PetscErrorCode SceneCreate_DamBreak(MPI_Comm, const SPHParams *, Scene *);
+PetscErrorCode SceneCreate_Still(MPI_Comm, const SPHParams *, Scene *);
+PetscErrorCode SceneCreate_Flume(MPI_Comm, const SPHParams *, Scene *);
+static const struct {
+  const char  *name;
+  SceneBuilder build;
+  const char  *help;
+} scene_table[] = {
+  {"dambreak", SceneCreate_DamBreak, "Martin & Moyce column collapsing along a dry bed"},
+  {"still", SceneCreate_Still, "still water in a tank"},
+  {"flume", SceneCreate_Flume, "the numerical wave tank: wavemaker, beach, obstacles, solitary waves"},
+};
+static const int nscene = (int)(sizeof(scene_table) / sizeof(scene_table[0]));
+
+/* "a, b, c" or "a (what), b (what), ..." from the table. */
+static PetscErrorCode SceneNames(PetscBool with_help, char *buf, size_t len)
+{
+  PetscFunctionBeginUser;
+  buf[0] = 0;
+  for (int s = 0; s < nscene; s++) {
+    char item[256];
+    if (with_help) PetscCall(PetscSNPrintf(item, sizeof(item), "%s%s (%s)", s ? ", " : "", scene_table[s].name, scene_table[s].help));
+    else PetscCall(PetscSNPrintf(item, sizeof(item), "%s%s", s ? ", " : "", scene_table[s].name));
+    PetscCall(PetscStrlcat(buf, item, len));
+  }
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode SceneCreateFromOptions(MPI_Comm comm, const SPHParams *par, Scene *scene)
 {
-  char      name[64] = "dambreak";
-  PetscBool found    = PETSC_FALSE;
-  const int nscene   = (int)(sizeof(scene_names) / sizeof(scene_names[0]));
+  char      name[64] = "dambreak", help[1024], names[256];
+  PetscBool found = PETSC_FALSE, has_help = PETSC_FALSE;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(scene, sizeof(*scene)));
   scene->paddle_body = SPH_NO_BODY;
+  PetscCall(SceneNames(PETSC_TRUE, names, sizeof(names)));
+  PetscCall(PetscSNPrintf(help, sizeof(help), "Scene to run: %s", names));
   PetscOptionsBegin(comm, NULL, "Scene", "sphwave");
-  PetscCall(PetscOptionsString("-scene", "Scene to run: dambreak (Martin & Moyce column), still (still water in a tank) or flume (the numerical wave tank: wavemaker, beach, obstacles, solitary waves)", "", name, name, sizeof(name), NULL));
+  PetscCall(PetscOptionsString("-scene", help, "", name, name, sizeof(name), NULL));
   PetscOptionsEnd();
-  {
-    PetscBool help = PETSC_FALSE;
-    PetscCall(PetscOptionsHasHelp(NULL, &help));
-    for (int s = 0; help && s < nscene; s++) { /* -help: every scene lists its options */
-      Scene other;
-      PetscCall(PetscStrcmp(name, scene_names[s], &found));
-      if (found) continue;
-      PetscCall(PetscMemzero(&other, sizeof(other)));
-      PetscCall(PetscStrncpy(other.name, scene_names[s], sizeof(other.name)));
-      PetscCall(scene_builders[s](comm, par, &other));
-      PetscCall(SceneDestroy(&other));
-    }
+  PetscCall(PetscOptionsHasHelp(NULL, &has_help));
+  for (int s = 0; has_help && s < nscene; s++) { /* -help: every scene lists its options */
+    Scene other;
+    PetscCall(PetscStrcmp(name, scene_table[s].name, &found));
+    if (found) continue;
+    PetscCall(PetscMemzero(&other, sizeof(other)));
+    PetscCall(PetscStrncpy(other.name, scene_table[s].name, sizeof(other.name)));
+    PetscCall(scene_table[s].build(comm, par, &other));
+    PetscCall(SceneDestroy(&other));
   }
   for (int s = 0; s < nscene; s++) {
-    PetscCall(PetscStrcmp(name, scene_names[s], &found));
+    PetscCall(PetscStrcmp(name, scene_table[s].name, &found));
     if (found) {
-      PetscCall(PetscStrncpy(scene->name, scene_names[s], sizeof(scene->name)));
-      PetscCall(scene_builders[s](comm, par, scene));
+      PetscCall(PetscStrncpy(scene->name, scene_table[s].name, sizeof(scene->name)));
+      PetscCall(scene_table[s].build(comm, par, scene));
       break;
     }
   }
-  PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "-scene %s is not a scene; accepted: dambreak, still, flume", name);
+  PetscCall(SceneNames(PETSC_FALSE, names, sizeof(names)));
+  PetscCheck(found, comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "-scene %s is not a scene; accepted: %s", name, names);
   PetscFunctionReturn(0);
 }
 

@@ -32,7 +32,7 @@ PetscErrorCode WavemakerFromOptions(MPI_Comm comm, PetscReal depth, PetscReal g,
   PetscOptionsEnd();
   if (wm->type == WAVEMAKER_NONE) PetscFunctionReturn(0);
   PetscCheck(wm->start >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wavemaker_start %g must be >= 0 s", (double)wm->start);
-  PetscCheck(wm->type != WAVEMAKER_FLAP || wm->hinge < depth, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wavemaker_hinge %g must be below the still-water level (-flume_depth %g m)", (double)wm->hinge, (double)depth);
+  PetscCheck(wm->type != WAVEMAKER_FLAP || wm->hinge < depth, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wavemaker_hinge %g must be below the still-water level (-tank_depth %g m)", (double)wm->hinge, (double)depth);
   if (wm->stroke_type == STROKE_SOLITARY) {
     PetscCheck(wm->type == WAVEMAKER_PISTON, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wavemaker_stroke_type solitary needs -wavemaker piston (Goring's method is for a piston)");
     PetscCheck(hd > 0 && hd <= 0.78, comm, PETSC_ERR_ARG_OUTOFRANGE, "-wavemaker_hd %g must be in (0, 0.78] (above it no solitary wave exists)", (double)hd);

@@ -1,0 +1,28 @@
+/* The SPH sums of seed eq. 4 over a cell list: the values of owned and ghost particles gathered in cell order,
+   the pair interactions of sph_iact.h visited once per pair, one instantiation of the pair loop per variant. */
+#ifndef SPHWAVE_RATES_H
+#define SPHWAVE_RATES_H
+#include "sph_params.h"
+#include "sph_parallel.h"
+#include "sph_iact.h"
+
+/* Per cell-list slot: what the sums read and what they accumulate. */
+typedef struct {
+  PetscInt   cap, Lcap;
+  SPHPart   *part;
+  SPHRate   *rate;
+  PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
+} SPHSlots;
+
+PetscErrorCode SPHSlotsDestroy(SPHSlots *S);
+/* Copies velocity, density, mass and kind of every slot's particle (owned from own, ghosts from ghost). */
+PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
+/* Kernel gradient correction L of the owned slots (-sph_kgc); ghosts' L must come from their owners
+   (HaloUpdateSlots) before SPHComputeRates. */
+PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par);
+/* Pressure of every slot from the equation of state, then the rates: complete for owned slots (pressure and
+   viscous parts, no body force; f only enters the hydrostatic part of the diffusion). */
+PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);
+/* The constants of the pair sums for these parameters and body force. */
+void           SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k);
+#endif

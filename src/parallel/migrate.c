@@ -1,0 +1,116 @@
+/* Migration: each particle's owner rank goes into DMSwarm_rank and the BASIC swarm sends it there (any rank, no
+   loss); the particle set is recounted after every migration. */
+#include <stdint.h>
+#include "sph_parallel.h"
+
+PetscErrorCode ParticleInvariantsCompute(DM sw, ParticleInvariants *inv)
+{
+  ParticleView P;
+  PetscInt64   li[4] = {0, 0, 0, 0}, gi[4];
+  PetscReal    lm = 0, gm;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetView(sw, &P));
+  for (PetscInt p = 0; p < P.n; p++) {
+    const uint64_t id = (uint64_t)P.gid[p];
+    if (P.kind[p] == SPH_KIND_FLUID) li[0]++;
+    else li[1]++;
+    li[2] += P.gid[p];
+    li[3] = (PetscInt64)((uint64_t)li[3] + id * id);
+    lm += P.m[p];
+  }
+  PetscCall(ParticlesRestoreView(sw, &P));
+  PetscCallMPI(MPI_Allreduce(li, gi, 4, MPIU_INT64, MPI_SUM, P.comm));
+  PetscCallMPI(MPI_Allreduce(&lm, &gm, 1, MPIU_REAL, MPI_SUM, P.comm));
+  inv->nfluid = (PetscInt)gi[0]; inv->nbound = (PetscInt)gi[1]; inv->idsum = gi[2]; inv->idsq = gi[3]; inv->mass = gm;
+  PetscFunctionReturn(0);
+}
+
+/* Keeps the positions of this migration, the reference of the next skin test. */
+static PetscErrorCode StoreReference(Migrator *mg, DM sw)
+{
+  PetscInt   n;
+  PetscReal *x;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
+  if (n > mg->cap) {
+    PetscCall(PetscFree(mg->xref));
+    mg->cap = n + n / 4 + 64;
+    PetscCall(PetscMalloc1(2 * mg->cap, &mg->xref));
+  }
+  PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
+  PetscCall(PetscArraycpy(mg->xref, x, 2 * n));
+  PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h, PetscReal c0, Migrator *mg)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(mg, sizeof(*mg)));
+  mg->dist = dist;
+  mg->cfl  = cfl;
+  mg->h    = h;
+  mg->c0   = c0;
+  PetscCall(ParticleInvariantsCompute(sw, &mg->inv));
+  PetscCall(StoreReference(mg, sw));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MigratorDestroy(Migrator *mg)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree(mg->xref));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Migrate(Migrator *mg, DM sw, const Decomp *dec, PetscInt step)
+{
+  PetscInt           n, *rk;
+  PetscReal         *x;
+  ParticleInvariants now;
+  const ParticleInvariants *was = &mg->inv;
+  MPI_Comm           comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
+  PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
+  PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  for (PetscInt p = 0; p < n; p++) rk[p] = DecompOwner(dec, x[2 * p], x[2 * p + 1]);
+  PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
+  PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
+  mg->count++;
+  PetscCall(ParticleInvariantsCompute(sw, &now));
+  PetscCheck(now.nfluid == was->nfluid && now.nbound == was->nbound && now.idsum == was->idsum && now.idsq == was->idsq && PetscAbsReal(now.mass - was->mass) <= 1e-12 * was->mass, comm, PETSC_ERR_PLIB,
+             "Migration lost or duplicated particles at step %" PetscInt_FMT ": fluid %" PetscInt_FMT " -> %" PetscInt_FMT ", boundary %" PetscInt_FMT " -> %" PetscInt_FMT ", mass %.17g -> %.17g", step, was->nfluid, now.nfluid, was->nbound, now.nbound, (double)was->mass, (double)now.mass);
+  PetscCall(StoreReference(mg, sw));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *migrated)
+{
+  PetscInt   n;
+  PetscReal *x, loc[2] = {0, 0}, glob[2];
+  MPI_Comm   comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
+  PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
+  for (PetscInt p = 0; p < n; p++) {
+    const PetscReal dx = x[2 * p] - mg->xref[2 * p], dy = x[2 * p + 1] - mg->xref[2 * p + 1], d2 = dx * dx + dy * dy;
+    if (!(d2 <= loc[0])) loc[0] = d2; /* NaN propagates as "migrate" */
+  }
+  PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
+  loc[0] = PetscSqrtReal(loc[0]);
+  loc[1] = vmax;
+  PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, comm));
+  PetscCheck(!PetscIsInfOrNanReal(glob[0]), comm, PETSC_ERR_FP, "Particle position is NaN or Inf at step %" PetscInt_FMT ", t = %g s: the run has blown up (try a smaller -sph_cfl)", step, (double)t);
+  /* the coming step moves a particle by at most about vmax * dt, with dt <= cfl h / c0 */
+  *migrated = glob[0] + 2.0 * glob[1] * mg->cfl * mg->h / mg->c0 > mg->dist ? PETSC_TRUE : PETSC_FALSE;
+  if (*migrated) PetscCall(Migrate(mg, sw, dec, step));
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,137 @@
+/* The variant table of the SPH sums and the slot data they run on. The physics of a pair is in sph_iact.h. */
+#include "sph_rates.h"
+#include "sph_eos.h"
+#include "sph_pairloop.h"
+
+PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree2(S->part, S->rate));
+  PetscCall(PetscFree(S->L));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost)
+{
+  PetscFunctionBeginUser;
+  if (cl->n > S->cap) { /* grown only when the counts grow */
+    PetscCall(PetscFree2(S->part, S->rate));
+    S->cap = cl->cap;
+    PetscCall(PetscMalloc2(S->cap, &S->part, S->cap, &S->rate));
+  }
+  for (PetscInt s = 0; s < cl->n; s++) {
+    const PetscInt      q = cl->src[s];
+    const ParticleView *P = q < cl->nowned ? own : ghost;
+    const PetscInt      k = q < cl->nowned ? q : q - cl->nowned;
+    SPHPart            *a = &S->part[s];
+    a->vx   = P->v[2 * k];
+    a->vy   = P->v[2 * k + 1];
+    a->rho  = P->rho[k];
+    a->p    = 0.0;
+    a->m    = P->m[k];
+    a->kind = P->kind[k];
+  }
+  PetscFunctionReturn(0);
+}
+
+void SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k)
+{
+  k->h           = par->h;
+  k->eta2        = 0.01 * par->h * par->h;
+  k->alpha_c0[0] = par->alpha * par->c0;
+  k->beta[0]     = par->beta;
+  k->alpha_c0[1] = par->visc_boundary * k->alpha_c0[0];
+  k->beta[1]     = par->visc_boundary * par->beta;
+  k->dcoef       = 2.0 * par->delta * par->h * par->c0;
+  k->hydro[0]    = -par->rho0 / (par->c0 * par->c0) * f[0];
+  k->hydro[1]    = -par->rho0 / (par->c0 * par->c0) * f[1];
+}
+
+typedef struct {
+  const SPHPart   *part;
+  SPHRate         *rate;
+  const PetscReal *L;
+  SPHIactConsts    k;
+} RatesCtx;
+
+/* One instantiation of the generic pair loop per (viscosity, diffusion, correction) variant. */
+#define SPH_SUMS(NAME, VISC, DIFF, KGC) \
+  static inline __attribute__((always_inline)) void Pair##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2) \
+  { \
+    RatesCtx *c = (RatesCtx *)ctx; \
+    sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, &c->rate[i], &c->rate[j], VISC, DIFF, KGC); \
+  } \
+  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { CellListForEachPair(cl, rc2, c, Pair##NAME); }
+SPH_SUMS(Inviscid, 0, 0, 0)
+SPH_SUMS(Viscous, 1, 0, 0)
+SPH_SUMS(InviscidMC, 0, 1, 0)
+SPH_SUMS(ViscousMC, 1, 1, 0)
+SPH_SUMS(InviscidMCH, 0, 2, 0)
+SPH_SUMS(ViscousMCH, 1, 2, 0)
+SPH_SUMS(InviscidK, 0, 0, 1)
+SPH_SUMS(ViscousK, 1, 0, 1)
+SPH_SUMS(InviscidMCK, 0, 1, 1)
+SPH_SUMS(ViscousMCK, 1, 1, 1)
+SPH_SUMS(InviscidMCHK, 0, 2, 1)
+SPH_SUMS(ViscousMCHK, 1, 2, 1)
+#undef SPH_SUMS
+
+typedef struct {
+  const SPHPart *part;
+  PetscReal     *M, *G; /* Mxx Mxy Myy and the kernel sum per slot */
+  PetscReal      h;
+} CorrCtx;
+
+static inline __attribute__((always_inline)) void PairCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  CorrCtx *c = (CorrCtx *)ctx;
+  sph_iact_correction(c->h, &c->part[i], &c->part[j], dx, dy, r2, &c->M[3 * i], &c->M[3 * j], &c->G[i], &c->G[j]);
+}
+
+static void SumsCorrection(const CellList *cl, PetscReal rc2, CorrCtx *c) { CellListForEachPair(cl, rc2, c, PairCorrection); }
+
+PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par)
+{
+  CorrCtx c;
+
+  PetscFunctionBeginUser;
+  if (S->Lcap < S->cap) {
+    PetscCall(PetscFree(S->L));
+    S->Lcap = S->cap;
+    PetscCall(PetscMalloc1(4 * S->Lcap, &S->L)); /* 3 per slot, then the kernel sums */
+  }
+  c.part = S->part;
+  c.h    = par->h;
+  c.M    = S->L;
+  c.G    = S->L + 3 * S->Lcap;
+  PetscCall(PetscArrayzero(S->L, 4 * S->Lcap));
+  SumsCorrection(cl, 4.0 * par->h * par->h, &c);
+  for (PetscInt q = 0; q < cl->nowned; q++) {
+    const PetscInt s = cl->slot[q];
+    sph_correction_finish(&S->L[3 * s], c.G[s], &S->part[s], par->h);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
+{
+  static void (*const sums[2][2][3])(const CellList *, PetscReal, RatesCtx *) = {
+    {{SumsInviscid, SumsInviscidMC, SumsInviscidMCH}, {SumsViscous, SumsViscousMC, SumsViscousMCH}},
+    {{SumsInviscidK, SumsInviscidMCK, SumsInviscidMCHK}, {SumsViscousK, SumsViscousMCK, SumsViscousMCHK}}};
+  RatesCtx        c;
+  const PetscReal rc2 = 4.0 * par->h * par->h;
+  const int       visc = par->alpha > 0 || par->beta > 0, diff = par->delta > 0 ? (par->delta_hydrostatic ? 2 : 1) : 0;
+
+  PetscFunctionBeginUser;
+  PetscCheck(!par->kgc || S->Lcap >= S->cap, PETSC_COMM_SELF, PETSC_ERR_ORDER, "-sph_kgc: SPHComputeCorrection must run before SPHComputeRates");
+  for (PetscInt s = 0; s < cl->n; s++) {
+    S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
+    S->rate[s].drho = S->rate[s].ax = S->rate[s].ay = S->rate[s].mu = 0.0;
+  }
+  c.part = S->part;
+  c.rate = S->rate;
+  c.L    = S->L;
+  SPHIactConstsSet(par, f, &c.k);
+  sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
+  PetscFunctionReturn(0);
+}

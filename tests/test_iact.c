@@ -1,0 +1,137 @@
+/* The pure pair interactions of sph_iact.h, called directly (no cell list, no MPI): the viscosity factor on
+   fluid-boundary pairs, and the symmetric pair update against two one-sided calls, bitwise, for every variant. */
+#include "check_petsc_main.h"
+#include <math.h>
+#include <stdlib.h>
+#include "sph_iact.h"
+#include "sph_rates.h"
+#include "sph_eos.h"
+
+static void Params(SPHParams *par, PetscReal alpha, PetscReal visc_boundary)
+{
+  memset(par, 0, sizeof(*par));
+  par->dx = 0.01; par->h = 0.013; par->rho0 = 1000; par->gamma = 7; par->B = 1e5; par->c0 = 10;
+  par->alpha = alpha; par->beta = 0.1 * alpha; par->visc_boundary = visc_boundary; par->delta = 0.1;
+}
+
+/* Particle i (fluid) moves at 1 m/s toward particle j (kind kj, at rest) one spacing away, both at rho0 so the
+   pressures vanish and only the viscosity acts. Returns a_x of i. */
+static PetscReal ViscousAx(PetscInt kj, PetscReal visc_boundary)
+{
+  SPHParams       par;
+  SPHIactConsts   k;
+  const PetscReal f[2] = {0, 0};
+  SPHPart         pi = {1.0, 0, 1000, 0, 0.1, SPH_KIND_FLUID}, pj = {0, 0, 1000, 0, 0.1, kj};
+  SPHRate         ri = {0, 0, 0, 0}, rj = {0, 0, 0, 0};
+
+  Params(&par, 0.1, visc_boundary);
+  SPHIactConstsSet(&par, f, &k);
+  sph_iact_rates(&k, &pi, &pj, NULL, NULL, -0.01, 0.0, 1e-4, &ri, &rj, 1, 0, 0);
+  ck_assert_double_eq_tol(ri.ax + rj.ax, 0.0, 1e-12); /* equal masses: the pair conserves momentum */
+  return ri.ax;
+}
+
+/* -sph_visc_boundary scales the viscosity of fluid-boundary pairs only. */
+START_TEST(visc_boundary_factor)
+{
+  const PetscReal full = ViscousAx(SPH_KIND_BOUNDARY, 1.0);
+  ck_assert(full < -1.0); /* the approaching pair is braked */
+  ck_assert_double_eq_tol(ViscousAx(SPH_KIND_BOUNDARY, 0.0), 0.0, 1e-12);
+  ck_assert_double_eq_tol(ViscousAx(SPH_KIND_BOUNDARY, 0.5), 0.5 * full, 1e-9 * fabs(full));
+  ck_assert_double_eq_tol(ViscousAx(SPH_KIND_FLUID, 0.0), ViscousAx(SPH_KIND_FLUID, 1.0), 1e-12);
+  ck_assert_double_eq_tol(ViscousAx(SPH_KIND_FLUID, 1.0), full, 1e-9 * fabs(full)); /* same pair, same braking */
+}
+END_TEST
+
+static PetscReal Uniform(PetscReal a, PetscReal b) { return a + (b - a) * rand() / (PetscReal)RAND_MAX; }
+
+static void RandomPart(SPHPart *p, PetscInt kind)
+{
+  p->vx = Uniform(-1, 1); p->vy = Uniform(-1, 1); p->rho = Uniform(990, 1010); p->m = Uniform(0.09, 0.11); p->kind = kind;
+  p->p  = sph_eos_pressure(p->rho, 1000, 1e5, 7);
+}
+
+static void Variant(const SPHIactConsts *k, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, SPHRate *ri, SPHRate *rj, int v)
+{
+  const PetscReal r2 = dx * dx + dy * dy;
+  switch (v) { /* visc, diff, kgc as compile-time constants, as in the rates' variant table */
+  case 0: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 0, 0); break;
+  case 1: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 0, 0); break;
+  case 2: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 1, 0); break;
+  case 3: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 1, 0); break;
+  case 4: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 2, 0); break;
+  case 5: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 2, 0); break;
+  case 6: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 0, 1); break;
+  case 7: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 0, 1); break;
+  case 8: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 1, 1); break;
+  case 9: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 1, 1); break;
+  case 10: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 2, 1); break;
+  default: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 2, 1); break;
+  }
+}
+
+static int SameRate(const SPHRate *a, const SPHRate *b) { return a->drho == b->drho && a->ax == b->ax && a->ay == b->ay && a->mu == b->mu; }
+
+/* The symmetric update of both particles equals the i-side of (i, j) plus the i-side of (j, i), bit for bit,
+   over random pairs of every kind combination and every variant; moving pairs also change something. */
+START_TEST(pair_symmetric_equals_one_sided)
+{
+  SPHParams       par;
+  SPHIactConsts   k;
+  const PetscReal f[2] = {0.3, -9.81};
+  PetscInt        changed = 0;
+
+  srand(4242);
+  Params(&par, 0.1, 0.5);
+  SPHIactConstsSet(&par, f, &k);
+  for (int v = 0; v < 12; v++) {
+    for (int trial = 0; trial < 200; trial++) {
+      const PetscInt ki = trial % 3 == 2 ? SPH_KIND_BOUNDARY : SPH_KIND_FLUID, kj = trial % 3 == 1 ? SPH_KIND_MOVING : SPH_KIND_FLUID;
+      SPHPart        pi, pj;
+      PetscReal      Li[3] = {Uniform(0.8, 1.2), Uniform(-0.1, 0.1), Uniform(0.8, 1.2)}, Lj[3] = {Uniform(0.8, 1.2), Uniform(-0.1, 0.1), Uniform(0.8, 1.2)};
+      const PetscReal r = Uniform(0.05, 1.99) * par.h, th = Uniform(0, 2 * M_PI), dx = r * cos(th), dy = r * sin(th);
+      SPHRate        ri = {0.5, 0.1, -0.2, 0}, rj = {-0.5, 0.2, 0.1, 0}, ri1 = ri, rj1 = rj, scratch = {0, 0, 0, 0};
+      RandomPart(&pi, ki);
+      RandomPart(&pj, kj);
+      Variant(&k, &pi, &pj, Li, Lj, dx, dy, &ri, &rj, v);
+      Variant(&k, &pi, &pj, Li, Lj, dx, dy, &ri1, &scratch, v);
+      Variant(&k, &pj, &pi, Lj, Li, -dx, -dy, &rj1, &scratch, v);
+      ck_assert_msg(SameRate(&ri, &ri1) && SameRate(&rj, &rj1), "variant %d trial %d: the pair update is not the two one-sided updates", v, trial);
+      if (ri.ax != 0.1) changed++;
+    }
+  }
+  ck_assert_int_eq(changed, 12 * 200);
+}
+END_TEST
+
+/* Two boundary particles never interact: rigid walls have no density rate between themselves. */
+START_TEST(boundary_pairs_skipped)
+{
+  SPHParams       par;
+  SPHIactConsts   k;
+  const PetscReal f[2] = {0, -9.81};
+  SPHPart         pi, pj;
+  SPHRate         ri = {0, 0, 0, 0}, rj = {0, 0, 0, 0};
+  PetscReal       M[6] = {0}, G[2] = {0};
+
+  Params(&par, 0.1, 1.0);
+  SPHIactConstsSet(&par, f, &k);
+  RandomPart(&pi, SPH_KIND_BOUNDARY);
+  RandomPart(&pj, SPH_KIND_MOVING);
+  sph_iact_rates(&k, &pi, &pj, NULL, NULL, 0.005, 0.003, 3.4e-5, &ri, &rj, 1, 2, 0);
+  sph_iact_correction(par.h, &pi, &pj, 0.005, 0.003, 3.4e-5, M, M + 3, G, G + 1);
+  ck_assert(ri.drho == 0 && ri.ax == 0 && rj.ay == 0 && ri.mu == 0 && M[0] == 0 && G[1] == 0);
+}
+END_TEST
+
+int main(int argc, char **argv)
+{
+  Suite *s  = suite_create("iact");
+  TCase *tc = tcase_create("core");
+
+  tcase_add_test(tc, visc_boundary_factor);
+  tcase_add_test(tc, pair_symmetric_equals_one_sided);
+  tcase_add_test(tc, boundary_pairs_skipped);
+  suite_add_tcase(s, tc);
+  return CheckRunWithPetsc(&argc, &argv, s);
+}
