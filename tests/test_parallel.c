@@ -1,9 +1,11 @@
-/* Parallel tests at any rank count: cell-list neighbours against brute force, conservation through migration over
+/* Parallel tests at any rank count: cell-list neighbours and every variant of the rates against brute force,
+   conservation through migration over
    200 dam-break steps, and rank independence (this rank count against one rank). Assertions are collective. */
 #include <check.h>
 #include <stdlib.h>
 #include "sph_sim.h"
 #include "sph_pairloop.h"
+#include "sph_eos.h"
 
 static PetscBool AllTrue(PetscBool ok)
 {
@@ -114,6 +116,105 @@ START_TEST(neighbours_match_brute_force)
   }
   ck_assert_msg(AllTrue(bad == 0), "neighbour sets differ from brute force for %" PetscInt_FMT " particles on some rank", bad);
   free(all); free(x); free(v); free(rho); free(m); free(kind);
+  ck_assert(CellListDestroy(&cl) == 0);
+  ck_assert(HaloDestroy(&halo) == 0);
+  ck_assert(DecompDestroy(&dec) == 0);
+}
+END_TEST
+
+/* ---- the sums against an all-pairs sum ---- */
+static PetscReal Rand(PetscReal a, PetscReal b) { return a + (b - a) * rand() / (PetscReal)RAND_MAX; }
+
+/* Every variant of the rates (viscosity, diffusion with and without the hydrostatic part, kernel gradient
+   correction) over random fluid, boundary and moving particles, through halo, cell list and variant table, equals
+   the one-sided sum of sph_iact_rates over all other particles (with L from an all-pairs correction sum). */
+START_TEST(rates_match_all_pairs)
+{
+  const PetscReal lo[2] = {0, 0}, hi[2] = {0.6, 0.4}, h = 0.02, rc = 2 * h, skin = 0.2 * rc, f[2] = {0.5, -9.81};
+  const PetscInt  N = 1500;
+  Decomp          dec;
+  Halo            halo;
+  CellList        cl;
+  SPHSlots        S;
+  PetscMPIInt     rank;
+  SPHPart        *all = malloc(sizeof(SPHPart) * N);
+  PetscReal      *pos = malloc(sizeof(PetscReal) * 2 * N), *L = malloc(sizeof(PetscReal) * 3 * N);
+  PetscReal      *x = malloc(sizeof(PetscReal) * 2 * N), *v = malloc(sizeof(PetscReal) * 2 * N), *rho = malloc(sizeof(PetscReal) * N), *m = malloc(sizeof(PetscReal) * N);
+  PetscInt       *kind = malloc(sizeof(PetscInt) * N), *gidx = malloc(sizeof(PetscInt) * N), n = 0, nbad = 0, nchecked = 0;
+  SPHParams       par;
+
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  memset(&par, 0, sizeof(par));
+  memset(&S, 0, sizeof(S));
+  par.dx = h / 1.3; par.h = h; par.rho0 = 1000; par.gamma = 7; par.H = 0.3; par.B = 200 * 1000 * 9.81 * 0.3 / 7; par.c0 = PetscSqrtReal(200 * 9.81 * 0.3);
+  par.visc_boundary = 0.5;
+  ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, NULL, NULL, &dec) == 0);
+  ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
+  ck_assert(CellListCreate(&dec, &cl) == 0);
+  srand(2718); /* the same global set on every rank, as dense as a lattice of spacing dx */
+  for (PetscInt p = 0; p < N; p++) {
+    SPHPart *a = &all[p];
+    const int r = rand() % 10;
+    pos[2 * p] = Rand(0, hi[0]); pos[2 * p + 1] = Rand(0, hi[1]);
+    a->vx = Rand(-0.5, 0.5); a->vy = Rand(-0.5, 0.5); a->rho = Rand(995, 1005); a->m = par.rho0 * par.dx * par.dx * Rand(0.9, 1.1);
+    a->kind = r < 7 ? SPH_KIND_FLUID : (r < 9 ? SPH_KIND_BOUNDARY : SPH_KIND_MOVING);
+    a->p = sph_eos_pressure(a->rho, par.rho0, par.B, par.gamma);
+    if (DecompOwner(&dec, pos[2 * p], pos[2 * p + 1]) != rank) continue;
+    x[2 * n] = pos[2 * p]; x[2 * n + 1] = pos[2 * p + 1]; v[2 * n] = a->vx; v[2 * n + 1] = a->vy;
+    rho[n] = a->rho; m[n] = a->m; kind[n] = a->kind; gidx[n] = p; n++;
+  }
+  {
+    ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
+    ck_assert(HaloExchange(&halo, &dec, &own) == 0);
+    ck_assert(CellListBuild(&cl, &dec, n, x, halo.nghost, halo.ghost.x) == 0);
+    ck_assert(SPHSlotsGather(&S, &cl, &own, &halo.ghost) == 0);
+  }
+  /* all-pairs kernel gradient correction of every particle */
+  for (PetscInt i = 0; i < N; i++) {
+    PetscReal M[3] = {0, 0, 0}, G = 0, Ms[3], Gs;
+    for (PetscInt j = 0; j < N; j++) {
+      const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
+      if (j != i && r2 < rc * rc) sph_iact_correction(h, &all[i], &all[j], dx, dy, r2, M, Ms, &G, &Gs);
+    }
+    sph_correction_finish(M, G, &all[i], h);
+    for (int c = 0; c < 3; c++) L[3 * i + c] = M[c];
+  }
+  for (int variant = 0; variant < 12; variant++) {
+    const int visc = variant % 2, diff = (variant / 2) % 3, kgc = variant / 6;
+    SPHIactConsts k;
+    PetscReal     scale[4] = {0, 0, 0, 0}, gscale[4];
+    nbad = nchecked = 0;
+    par.alpha = visc ? 0.1 : 0; par.beta = visc ? 0.2 : 0;
+    par.delta = diff ? 0.1 : 0; par.delta_hydrostatic = diff == 2 ? PETSC_TRUE : PETSC_FALSE;
+    par.kgc = kgc ? PETSC_TRUE : PETSC_FALSE;
+    if (kgc) {
+      ck_assert(SPHComputeCorrection(&S, &cl, &par) == 0);
+      ck_assert(HaloUpdateSlots(&halo, &dec, &cl, 3, S.L) == 0);
+    }
+    ck_assert(SPHComputeRates(&S, &cl, &par, f) == 0);
+    SPHIactConstsSet(&par, f, &k);
+    for (PetscInt q = 0; q < n; q++) {
+      const SPHRate *r = &S.rate[cl.slot[q]];
+      scale[0] = PetscMax(scale[0], PetscAbsReal(r->drho)); scale[1] = PetscMax(scale[1], PetscAbsReal(r->ax));
+      scale[2] = PetscMax(scale[2], PetscAbsReal(r->ay)); scale[3] = PetscMax(scale[3], r->mu);
+    }
+    MPI_Allreduce(scale, gscale, 4, MPIU_REAL, MPI_MAX, PETSC_COMM_WORLD);
+    for (PetscInt q = 0; q < n; q++) {
+      const PetscInt i = gidx[q];
+      const SPHRate *got = &S.rate[cl.slot[q]];
+      SPHRate        want = {0, 0, 0, 0}, scratch = {0, 0, 0, 0};
+      for (PetscInt j = 0; j < N; j++) {
+        const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
+        if (j != i && r2 < rc * rc) sph_iact_rates(&k, &all[i], &all[j], &L[3 * i], &L[3 * j], dx, dy, r2, &want, &scratch, visc, diff, kgc);
+      }
+      if (PetscAbsReal(got->drho - want.drho) > 1e-10 * gscale[0] || PetscAbsReal(got->ax - want.ax) > 1e-10 * gscale[1] || PetscAbsReal(got->ay - want.ay) > 1e-10 * gscale[2] || PetscAbsReal(got->mu - want.mu) > 1e-12 * gscale[3]) nbad++;
+      nchecked++;
+    }
+    ck_assert_msg(AllTrue(nbad == 0), "variant visc %d diff %d kgc %d: %" PetscInt_FMT " of %" PetscInt_FMT " particles differ from the all-pairs sum", visc, diff, kgc, nbad, nchecked);
+    ck_assert_msg(AllTrue(gscale[1] > 0 && gscale[0] > 0), "the sums were all zero");
+  }
+  free(all); free(pos); free(L); free(x); free(v); free(rho); free(m); free(kind); free(gidx);
+  ck_assert(SPHSlotsDestroy(&S) == 0);
   ck_assert(CellListDestroy(&cl) == 0);
   ck_assert(HaloDestroy(&halo) == 0);
   ck_assert(DecompDestroy(&dec) == 0);
@@ -243,6 +344,7 @@ int main(int argc, char **argv)
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   tcase_add_test(tc, neighbours_match_brute_force);
+  tcase_add_test(tc, rates_match_all_pairs);
   tcase_add_test(tc, migration_conserves_particles);
   tcase_add_test(tc, rank_independence);
   suite_add_tcase(su, tc);
