@@ -1,7 +1,11 @@
-"""Small readers for sphwave's output folder, shared by the check and plot scripts."""
+#!/usr/bin/python3
+"""Small readers for sphwave's output folder, shared by the check and plot scripts (scripts/*.py import it from
+their own folder; tests/*.py find it through PYTHONPATH=scripts, which tests/CMakeLists.txt sets)."""
 import json
+import math
 import os
 import re
+import sys
 
 import h5py
 import numpy as np
@@ -18,6 +22,75 @@ def read_csv(path):
 def summary(outdir):
     with open(os.path.join(outdir, 'summary.json')) as f:
         return json.load(f)
+
+
+def parse_options(text):
+    """A PETSc options string ("-sph_dx 0.01 -sph_kgc -sph_max_steps -1 ...") as a dict of name without the dash ->
+    value string, '' for a flag given without one. Like PETSc, a token is a name when a letter follows its dash (so
+    -1 and -.5 are values) and the last occurrence of a name wins."""
+    opts, name = {}, None
+    for tok in text.split():
+        if len(tok) > 1 and tok[0] == '-' and tok.lstrip('-')[:1].isalpha():
+            name = tok.lstrip('-')
+            opts[name] = ''
+        elif name is not None:  # a value with spaces (quoted in an options file) comes back as several tokens
+            opts[name] = f'{opts[name]} {tok}' if opts[name] else tok
+    return opts
+
+
+def run_options(outdir):
+    """The options a run used (its command line and any -options_file), from summary.json's "options"."""
+    return parse_options(summary(outdir).get('options', ''))
+
+
+def floats(text):
+    """A comma-separated PETSc array option ("0.2,0,0.4,0.08") as a list of floats."""
+    return [float(v) for v in text.split(',') if v]
+
+
+def flag(text):
+    """A PETSc boolean option: given without a value, or with true/yes/1, means on."""
+    return text.lower() in ('', 'true', 'yes', 'on', '1')
+
+
+REQUIRED = object()
+
+
+def missing(what, cli=None):
+    """Stop the checker (exit status 1) naming what neither its command line nor the run's summary.json gave."""
+    sys.exit(f'{os.path.basename(sys.argv[0])}: the run\'s summary.json gives no {what}'
+             + (f' and {cli} is not given' if cli else ''))
+
+
+def option(opts, name, type=float, default=REQUIRED, cli=None):
+    """Option -name of a run converted by type (float, int, str, floats, flag); default if the run did not give it,
+    and with no default stop naming the missing option (and the checker's flag that could give it instead)."""
+    if name not in opts:
+        if default is REQUIRED:
+            missing(f'-{name}', cli)
+        return default
+    try:
+        return type(opts[name])
+    except ValueError:
+        sys.exit(f'{os.path.basename(sys.argv[0])}: -{name} {opts[name]!r} in summary.json is not a {type.__name__}')
+
+
+def still_depth(s):
+    """Still-water depth d of a flume or still run: the scheme's H, that is -tank_depth rounded to -sph_dx."""
+    if s.get('scene') not in ('flume', 'still') or 'H' not in s.get('parameters', {}):
+        missing(f'still-water depth (-tank_depth of a flume or still scene; this is a {s.get("scene")} run)', '--depth')
+    return s['parameters']['H']
+
+
+def tank_length(s, opts, cli=None):
+    """Interior tank length as the solver makes it: -tank_length (default per scene, src/scenes/*.c) rounded to a
+    multiple of -sph_dx, half away from zero as C's round()."""
+    defaults = {'flume': 4.0, 'still': 0.8, 'dambreak': 8.0 * option(opts, 'dambreak_width', float, 0.05715)}
+    L = option(opts, 'tank_length', float, defaults.get(s.get('scene')))
+    if L is None:
+        missing('-tank_length', cli)
+    dx = s['parameters']['dx']
+    return max(1.0, math.floor(L / dx + 0.5)) * dx
 
 
 def snapshots(outdir):
