@@ -13,14 +13,13 @@ bench/runup_cot<cot>_dpd<N>.csv and .png, with wall times.
 import argparse
 import os
 import subprocess
-import sys
 import time
 
 import numpy as np
 
+import sphout  # from this folder
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, 'tests'))
-import sphout  # noqa: E402
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument('--hd', default='0.02,0.04,0.1,0.3')

@@ -4,6 +4,9 @@
 # theory and experiment, a few minutes). Select with ctest -L quick / ctest -L validation.
 set(MPI_TEST_ENV "CK_FORK=no;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 set(PY /usr/bin/python3)  # Debian's Python, which has h5py and numpy
+# The checkers import scripts/sphout.py; they read the run's options from its summary.json, so their command lines
+# carry only the test's own thresholds (and overrides).
+set(PY_TEST_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(test_physics test_physics.c)
 target_include_directories(test_physics PRIVATE ${PROJECT_SOURCE_DIR}/include)
@@ -42,7 +45,7 @@ foreach(np 1 3)
            ${MPIEXEC_EXECUTABLE} -n ${np} --oversubscribe $<TARGET_FILE:test_snapshot> ${CMAKE_CURRENT_BINARY_DIR}/snapshot_np${np})
   add_test(NAME snapshot_check_np${np} COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${CMAKE_CURRENT_BINARY_DIR}/snapshot_np${np} --expect-snapshots 3 --require-paraview)
   set_tests_properties(snapshot_np${np} PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP snap${np} TIMEOUT 120)
-  set_tests_properties(snapshot_check_np${np} PROPERTIES LABELS quick FIXTURES_REQUIRED snap${np} TIMEOUT 600)
+  set_tests_properties(snapshot_check_np${np} PROPERTIES LABELS quick FIXTURES_REQUIRED snap${np} TIMEOUT 600 ENVIRONMENT "${PY_TEST_ENV}")
 endforeach()
 
 # Runs of the solver itself, checked by scripts that read its output.
@@ -55,7 +58,7 @@ add_test(NAME dambreak_output_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV
          -sph_dx 0.0028575 -sph_tfinal 0.02 -output_interval 0.005 -output_dir ${RUNDIR}/dambreak_output -quiet)
 add_test(NAME dambreak_output_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${RUNDIR}/dambreak_output --expect-snapshots 5 --require-paraview)
 set_tests_properties(dambreak_output_np2 PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP dbout TIMEOUT 300)
-set_tests_properties(dambreak_output_check PROPERTIES LABELS quick FIXTURES_REQUIRED dbout TIMEOUT 600)
+set_tests_properties(dambreak_output_check PROPERTIES LABELS quick FIXTURES_REQUIRED dbout TIMEOUT 600 ENVIRONMENT "${PY_TEST_ENV}")
 
 # The README's main job (the breaking solitary wave) end to end at 2 ranks, a few steps, opened by ParaView.
 add_test(NAME breaking_output_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
@@ -63,7 +66,7 @@ add_test(NAME breaking_output_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV
          -sph_tfinal 0.01 -output_interval 0.005 -output_dir ${RUNDIR}/breaking_output -quiet)
 add_test(NAME breaking_output_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${RUNDIR}/breaking_output --expect-snapshots 3 --require-paraview)
 set_tests_properties(breaking_output_np2 PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP brout TIMEOUT 300)
-set_tests_properties(breaking_output_check PROPERTIES LABELS quick FIXTURES_REQUIRED brout TIMEOUT 600)
+set_tests_properties(breaking_output_check PROPERTIES LABELS quick FIXTURES_REQUIRED brout TIMEOUT 600 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Still water stays still (1 s at H/dx = 20).
 add_test(NAME still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
@@ -71,7 +74,7 @@ add_test(NAME still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          -tank_length 0.4 -tank_height 0.3 -tank_depth 0.2 -sph_dx 0.01 -sph_tfinal 1.0 -output_interval 1.0 -output_dir ${RUNDIR}/still -quiet)
 add_test(NAME still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_still.py ${RUNDIR}/still)
 set_tests_properties(still_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP still TIMEOUT 600)
-set_tests_properties(still_check PROPERTIES LABELS validation FIXTURES_REQUIRED still TIMEOUT 120)
+set_tests_properties(still_check PROPERTIES LABELS validation FIXTURES_REQUIRED still TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Dam break against Martin & Moyce at a/dx = 40 and 80, no leaks through the walls.
 set(DX_a40 0.00142875)
@@ -84,7 +87,7 @@ foreach(res 40 80)
 endforeach()
 add_test(NAME dambreak_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_a40 ${RUNDIR}/dambreak_a80
          --reference ${CMAKE_CURRENT_SOURCE_DIR}/data/martin_moyce_1952_n2_a2.25in.csv)
-set_tests_properties(dambreak_check PROPERTIES LABELS validation FIXTURES_REQUIRED "db40;db80" TIMEOUT 120)
+set_tests_properties(dambreak_check PROPERTIES LABELS validation FIXTURES_REQUIRED "db40;db80" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # ---- the wave tank (scene flume) ----
 # Still water with a 1:2 beach, a rectangle on the bed and a submerged triangle: hydrostatic forces, no leaks.
@@ -93,14 +96,13 @@ set(FLUME_STILL -scene flume -tank_length 1.0 -tank_height 0.3 -tank_depth 0.2 -
     -gauge_x 0.1,0.7 -probe_xy 0.1,0.05 -quiet)
 add_test(NAME flume_still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${FLUME_STILL} -sph_tfinal 2.0 -measure_interval 0.01 -output_interval 1 -output_dir ${RUNDIR}/flume_still)
-add_test(NAME flume_still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNDIR}/flume_still
-         --depth 0.2 --rect 0.2,0,0.4,0.08 --wall-depth 0.1)
+add_test(NAME flume_still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNDIR}/flume_still)
 set_tests_properties(flume_still_np2 PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP flst TIMEOUT 600)
-set_tests_properties(flume_still_check PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120)
+set_tests_properties(flume_still_check PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 # The 1:2 beach holds the still water as close as the flat bed does (the packing at lay time closes the staircase gap).
 add_test(NAME flume_still_gap COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_gap.py ${RUNDIR}/flume_still
-         --toe 0.8 --cot 2 --dx 0.01 --depth 0.2 --bed 0.02,0.18 --tol 0.1)
-set_tests_properties(flume_still_gap PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120)
+         --bed 0.02,0.18 --tol 0.1)
+set_tests_properties(flume_still_gap PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # The same measurements at 1 and 3 ranks with a moving piston, a beach and obstacles: equal to 1e-8 over 200 steps.
 set(FLUME_RANKS ${FLUME_STILL} -solitary_hd 0.2 -solitary_x 0.45 -wavemaker piston -wavemaker_period 0.8 -wavemaker_stroke 0.04 -wavemaker_ramp 0.01
@@ -111,7 +113,7 @@ foreach(np 1 3)
   set_tests_properties(flume_ranks_np${np} PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP flrk${np} TIMEOUT 600)
 endforeach()
 add_test(NAME flume_ranks_compare COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/compare_records.py ${RUNDIR}/flume_ranks_np1 ${RUNDIR}/flume_ranks_np3 --rtol 1e-8)
-set_tests_properties(flume_ranks_compare PROPERTIES LABELS quick FIXTURES_REQUIRED "flrk1;flrk3" TIMEOUT 120)
+set_tests_properties(flume_ranks_compare PROPERTIES LABELS quick FIXTURES_REQUIRED "flrk1;flrk3" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Solitary wave by Goring's piston (H/d = 0.2, d/dx = 20): crest speed within 3 % of sqrt(g(d + H)), height
 # within 10 % of H after 10 depths of travel.
@@ -119,10 +121,9 @@ add_test(NAME solitary_goring_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV
          ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -scene flume -tank_length 2.0 -tank_height 0.2 -tank_depth 0.1
          -sph_dx 0.005 -sph_alpha 0.01 -sph_delta 0.1 -wavemaker piston -wavemaker_stroke_type solitary -wavemaker_hd 0.2
          -sph_tfinal 2.25 -gauge_x 0.3,0.5,0.7,0.9,1.0,1.1,1.3 -measure_interval 0.005 -output_dir ${RUNDIR}/solitary_goring -quiet)
-add_test(NAME solitary_goring_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_solitary.py ${RUNDIR}/solitary_goring
-         --depth 0.1 --hd 0.2 --x0 0 --travel 10)
+add_test(NAME solitary_goring_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_solitary.py ${RUNDIR}/solitary_goring --travel 10)
 set_tests_properties(solitary_goring_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP solg TIMEOUT 1200 COST 100)
-set_tests_properties(solitary_goring_check PROPERTIES LABELS validation FIXTURES_REQUIRED solg TIMEOUT 120)
+set_tests_properties(solitary_goring_check PROPERTIES LABELS validation FIXTURES_REQUIRED solg TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Damping zone: a solitary wave (H/d 0.3, d/dx 10) placed at 0.8 m runs into a 1.2 m zone at the end of a 3 m
 # tank. With a bare end wall its reflection passes the gauge at 1.5 m at t = 3.4 s with 0.72 of the incident crest
@@ -133,7 +134,7 @@ add_test(NAME damping_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          -sph_tfinal 4.0 -gauge_x 1.5 -measure_interval 0.01 -output_dir ${RUNDIR}/damping -quiet)
 add_test(NAME damping_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_damping.py ${RUNDIR}/damping --after 3.1)
 set_tests_properties(damping_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP damp TIMEOUT 600 COST 60)
-set_tests_properties(damping_check PROPERTIES LABELS validation FIXTURES_REQUIRED damp TIMEOUT 120)
+set_tests_properties(damping_check PROPERTIES LABELS validation FIXTURES_REQUIRED damp TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Periodic piston waves (k d = 1, H = 10 mm, d/dx = 20, kernel gradient correction and h = 2 dx as in
 # input/piston.opts): first-harmonic height one wavelength from the paddle within 10 % of Biesel, period within 2 %.
@@ -143,7 +144,7 @@ add_test(NAME piston_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          -sph_dx 0.005 -sph_hcoef 2.0 -sph_kgc -sph_alpha 0.01 -sph_delta 0.1 -wavemaker piston -wavemaker_period 0.7269
          -wavemaker_stroke 0.010185 -wavemaker_ramp 0.7269 -sph_tfinal 4.25 -gauge_x 0.3142,0.6283 -measure_interval 0.005
          -output_dir ${RUNDIR}/piston -quiet)
-add_test(NAME piston_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_paddle_waves.py ${RUNDIR}/piston
-         --paddle piston --depth 0.1 --period 0.7269 --stroke 0.010185 --length 1.75 --ramp 0.7269)
+add_test(NAME piston_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_paddle_waves.py ${RUNDIR}/piston)
 set_tests_properties(piston_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP pist TIMEOUT 1500 COST 300)
-set_tests_properties(piston_check PROPERTIES LABELS validation FIXTURES_REQUIRED pist TIMEOUT 120)
+set_tests_properties(piston_check PROPERTIES LABELS validation FIXTURES_REQUIRED pist TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+

@@ -2,15 +2,14 @@
 """Dam break against Martin & Moyce (1952): for 1 <= T <= 2.5 the front Z(T) may lead the experiment by at most
 --lead (20 %), the runs at dx and dx/2 must agree within --conv (3 %), and no fluid particle may pass a wall.
 This inviscid scheme has no gate or bed friction, so it leads the experiment: the lead is reported, not tuned.
-Usage: check_dambreak.py OUTDIR_COARSE OUTDIR_FINE --reference martin_moyce.csv [--plot front.png]"""
+Usage: PYTHONPATH=scripts tests/check_dambreak.py OUTDIR_COARSE OUTDIR_FINE --reference martin_moyce.csv [--plot front.png]"""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphout  # noqa: E402
+import sphout
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('coarse')

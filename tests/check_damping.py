@@ -2,15 +2,14 @@
 """Damping zone: a solitary wave runs into a zone at the far end and must not come back. At every gauge the largest
 |eta| after --after seconds (when the wave reflected by a bare end wall would be passing; see tests/CMakeLists.txt)
 must be below --tol times the incident crest height (the largest eta before then).
-Usage: check_damping.py OUTDIR --after T [--tol 0.25]"""
+Usage: PYTHONPATH=scripts tests/check_damping.py OUTDIR --after T [--tol 0.25]"""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphout  # noqa: E402
+import sphout
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('outdir')

@@ -2,7 +2,8 @@
 """The sticking gap: the mean distance from the first row of boundary particles to the nearest fluid particle, on
 a plane beach against the flat bed, in the last snapshot of a still-water run. A sloping wall must hold the fluid
 as close as the flat bed does: gap_slope <= (1 + tol) gap_bed.
-Usage: check_gap.py OUTDIR --toe X --cot C --dx DX [--depth D] [--bed x0,x1] [--tol 0.1]"""
+The beach (-beach_toe, -beach_cot), dx and the depth come from the run's summary.json; the flags override them.
+Usage: PYTHONPATH=scripts tests/check_gap.py OUTDIR [--bed x0,x1] [--tol 0.1] [--toe X] [--cot C] [--dx DX] [--depth D]"""
 import argparse
 import glob
 import os
@@ -11,15 +12,27 @@ import sys
 import h5py
 import numpy as np
 
+import sphout
+
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('outdir')
-ap.add_argument('--toe', type=float, required=True)
-ap.add_argument('--cot', type=float, required=True)
-ap.add_argument('--dx', type=float, required=True)
-ap.add_argument('--depth', type=float, required=True, help='still-water depth: only the wetted slope counts')
+ap.add_argument('--toe', type=float, default=None, help='beach toe (default: the run\'s -beach_toe)')
+ap.add_argument('--cot', type=float, default=None, help='beach cot (default: the run\'s -beach_cot, 19.85 if not given)')
+ap.add_argument('--dx', type=float, default=None, help='particle spacing (default: the run\'s)')
+ap.add_argument('--depth', type=float, default=None, help='still-water depth: only the wetted slope counts (default: the run\'s)')
 ap.add_argument('--bed', default=None, help='x range of flat bed to compare with (default: the first half of the toe)')
 ap.add_argument('--tol', type=float, default=0.1)
 a = ap.parse_args()
+s = sphout.summary(a.outdir)
+opts = sphout.run_options(a.outdir)
+if a.toe is None:
+    a.toe = sphout.option(opts, 'beach_toe', cli='--toe')
+if a.cot is None:
+    a.cot = sphout.option(opts, 'beach_cot', float, 19.85)  # the solver's default slope (src/scenes/flume.c)
+if a.dx is None:
+    a.dx = s['parameters']['dx']
+if a.depth is None:
+    a.depth = sphout.still_depth(s)
 
 snap = sorted(glob.glob(os.path.join(a.outdir, 'snap_*.h5')))[-1]
 with h5py.File(snap, 'r') as f:

@@ -4,35 +4,55 @@ the first-harmonic wave height (least-squares fit at the paddle frequency over t
 has passed and before the reflection from the end wall returns, both at the linear group velocity) must be within
 --tol of Biesel's H/S times the stroke, and the period of the best-fitting sinusoid over that window within 2 % of the paddle period.
 Biesel's values are interpolated from the reference table (tests/data/biesel_transfer_functions_computed.csv).
-Usage: check_paddle_waves.py OUTDIR --paddle piston|flap --depth D --period T --stroke S --length L [--tol 0.1]"""
+The paddle, depth, g, period, stroke (or the -wavemaker_height asked for), ramp, start and tank length come from the
+run's summary.json, with the solver's defaults (src/scenes/wavemaker.c); the flags override them.
+Usage: PYTHONPATH=scripts tests/check_paddle_waves.py OUTDIR [--tol 0.1]
+           [--paddle piston|flap] [--depth D] [--period T] [--stroke S] [--length L] [--ramp R] [--g G]"""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphout  # noqa: E402
+import sphout
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('outdir')
-ap.add_argument('--paddle', choices=['piston', 'flap'], required=True)
-ap.add_argument('--depth', type=float, required=True)
-ap.add_argument('--period', type=float, required=True)
-ap.add_argument('--stroke', type=float, required=True)
-ap.add_argument('--length', type=float, required=True, help='tank length (m): where the reflection comes from')
-ap.add_argument('--ramp', type=float, default=None, help='ramp time (s); default two periods')
+ap.add_argument('--paddle', choices=['piston', 'flap'], default=None, help='default: the run\'s -wavemaker')
+ap.add_argument('--depth', type=float, default=None, help='still-water depth (default: the run\'s)')
+ap.add_argument('--period', type=float, default=None, help='default: the run\'s -wavemaker_period')
+ap.add_argument('--stroke', type=float, default=None, help='default: the run\'s -wavemaker_stroke')
+ap.add_argument('--length', type=float, default=None, help='tank length (m): where the reflection comes from (default: the run\'s)')
+ap.add_argument('--ramp', type=float, default=None, help='ramp time (s); default the run\'s, two periods if it gave none')
 ap.add_argument('--tol', type=float, default=0.10)
-ap.add_argument('--g', type=float, default=9.81)
+ap.add_argument('--g', type=float, default=None, help='gravity (default: the run\'s)')
 a = ap.parse_args()
 
-d, T, g = a.depth, a.period, a.g
+run = sphout.summary(a.outdir)
+opts = sphout.run_options(a.outdir)
+if a.paddle is None:
+    a.paddle = sphout.option(opts, 'wavemaker', str, cli='--paddle').lower()
+    if a.paddle not in ('piston', 'flap'):
+        sphout.missing(f'piston or flap -wavemaker (it has -wavemaker {a.paddle})', '--paddle')
+if sphout.option(opts, 'wavemaker_stroke_type', str, 'periodic').lower() != 'periodic':
+    sys.exit('check_paddle_waves.py: the run\'s wavemaker is not periodic (-wavemaker_stroke_type)')
+d = sphout.still_depth(run) if a.depth is None else a.depth
+g = run['parameters']['g'] if a.g is None else a.g
+T = sphout.option(opts, 'wavemaker_period', float, 1.0) if a.period is None else a.period
+L = sphout.tank_length(run, opts, '--length') if a.length is None else a.length
+start = sphout.option(opts, 'wavemaker_start', float, 0.0)  # the paddle is still before it: the windows shift by it
 k, lam, cg = sphout.linear_wave(T, d, g)
 kd = k * d
 ref = sphout.read_csv(os.path.join(os.path.dirname(os.path.abspath(__file__)), 'data', 'biesel_transfer_functions_computed.csv'))
 hs = np.interp(kd, ref['kh'], ref['HS_piston' if a.paddle == 'piston' else 'HS_flap'])
-Hth = hs * a.stroke
-ramp = 2 * T if a.ramp is None else a.ramp
+if a.stroke is not None or 'wavemaker_height' not in opts:
+    stroke = sphout.option(opts, 'wavemaker_stroke', cli='--stroke') if a.stroke is None else a.stroke
+    Hth = hs * stroke
+else:  # the run asked for this height and the solver set the stroke by Biesel's transfer function
+    Hth = sphout.option(opts, 'wavemaker_height')
+ramp = sphout.option(opts, 'wavemaker_ramp', float, -1.0) if a.ramp is None else a.ramp
+if ramp < 0:  # the solver's default: two periods
+    ramp = 2 * T
 print(f'kd = {kd:.3f}, wavelength {lam:.4f} m, cg {cg:.4f} m/s, Biesel H/S = {hs:.4f}: expected H = {Hth * 1e3:.3f} mm')
 
 gz = sphout.read_csv(os.path.join(a.outdir, 'gauges.csv'))
@@ -44,8 +64,8 @@ for name, eta in gz.items():
     x = sphout.gauge_x(name)
     if not (0.99 * lam <= x <= 2.01 * lam):
         continue
-    t0 = ramp + x / cg + T
-    t1 = min((2 * a.length - x) / cg, t[-1])
+    t0 = start + ramp + x / cg + T
+    t1 = min(start + (2 * L - x) / cg, t[-1])
     sel = (t >= t0) & (t <= t1) & np.isfinite(eta)
     if t1 - t0 < 2.0 * T or sel.sum() < 20:
         print(f'gauge x = {x:.4f} m: window [{t0:.2f}, {t1:.2f}] s shorter than 2 periods: run longer or lengthen the tank')

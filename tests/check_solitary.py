@@ -3,26 +3,51 @@
 against t), which must be within --ctol of sqrt(g (d + H)); the crest height at the gauge --travel depths
 beyond --x0 (the initial crest, or the paddle) must be within --htol of H. Crest times and heights are refined
 by a parabola through the three samples around each gauge's maximum.
-Usage: check_solitary.py OUTDIR --depth D --hd H/d [--x0 X0] [--travel 10] [--ctol 0.03] [--htol 0.10]"""
+The depth, g, H/d and x0 come from the run's summary.json (Goring's piston: -wavemaker_hd, x0 = 0; a wave placed in
+the basin: -solitary_hd, -solitary_x); the flags override them.
+Usage: PYTHONPATH=scripts tests/check_solitary.py OUTDIR [--travel 10] [--ctol 0.03] [--htol 0.10]
+           [--depth D] [--hd H/d] [--x0 X0] [--g G]"""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphout  # noqa: E402
+import sphout
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('outdir')
-ap.add_argument('--depth', type=float, required=True)
-ap.add_argument('--hd', type=float, required=True)
-ap.add_argument('--x0', type=float, default=0.0)
+ap.add_argument('--depth', type=float, default=None, help='still-water depth (default: the run\'s)')
+ap.add_argument('--hd', type=float, default=None, help='H/d (default: the run\'s wave)')
+ap.add_argument('--x0', type=float, default=None, help='initial crest or paddle (default: the run\'s)')
 ap.add_argument('--travel', type=float, default=10.0)
 ap.add_argument('--ctol', type=float, default=0.03)
 ap.add_argument('--htol', type=float, default=0.10)
-ap.add_argument('--g', type=float, default=9.81)
+ap.add_argument('--g', type=float, default=None, help='gravity (default: the run\'s)')
 a = ap.parse_args()
+
+run = sphout.summary(a.outdir)
+opts = sphout.run_options(a.outdir)
+if a.depth is None:
+    a.depth = sphout.still_depth(run)
+if a.g is None:
+    a.g = run['parameters']['g']
+goring = (sphout.option(opts, 'wavemaker', str, 'none').lower() == 'piston'
+          and sphout.option(opts, 'wavemaker_stroke_type', str, 'periodic').lower() == 'solitary')
+if goring:  # the wave made by the paddle from its rest position; the solver's default H/d (src/scenes/wavemaker.c)
+    hd, x0 = sphout.option(opts, 'wavemaker_hd', float, 0.2), 0.0
+else:  # a wave placed in the basin, by default its front tail at the left wall (src/scenes/flume.c)
+    hd, x0 = sphout.option(opts, 'solitary_hd', float, 0.0), sphout.option(opts, 'solitary_x', float, -1.0)
+    if hd > 0 and x0 < 0:
+        x0 = 3.8 / np.sqrt(3 * hd * a.depth / (4 * a.depth ** 3))
+if a.hd is None:
+    if hd <= 0:
+        sphout.missing('-solitary_hd (nor -wavemaker piston -wavemaker_stroke_type solitary)', '--hd')
+    a.hd = hd
+if a.x0 is None:
+    if x0 < 0:
+        sphout.missing('-solitary_x', '--x0')
+    a.x0 = x0
 
 d, H = a.depth, a.hd * a.depth
 c_th = np.sqrt(a.g * (d + H))

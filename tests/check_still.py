@@ -1,15 +1,14 @@
 #!/usr/bin/python3
 """Still water must stay still: max |v| < 2 % of sqrt(gH) at every diagnostics row, no particle through a wall,
 and the pressure of the lowest fluid row within 3 % of hydrostatic rho0 g (H - y) in the last snapshot.
-Usage: check_still.py OUTDIR [--vtol 0.02] [--ptol 0.03]"""
+Usage: PYTHONPATH=scripts tests/check_still.py OUTDIR [--vtol 0.02] [--ptol 0.03]"""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphout  # noqa: E402
+import sphout
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('outdir')

@@ -2,15 +2,14 @@
 """Two runs of the same scene (e.g. at 1 and 3 ranks) must give the same measurement records: every column of
 every CSV named (default gauges.csv, forces.csv, paddle.csv, probes.csv, runup.csv where present) equal to --rtol
 relative to that column's largest magnitude, with the same sample times.
-Usage: compare_records.py DIR_A DIR_B [--rtol 1e-8] [--files gauges.csv,...]"""
+Usage: PYTHONPATH=scripts tests/compare_records.py DIR_A DIR_B [--rtol 1e-8] [--files gauges.csv,...]"""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphout  # noqa: E402
+import sphout
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument('a')
