@@ -24,6 +24,7 @@ typedef struct {
   PetscReal      t;
   PetscLogDouble wall;
   PetscInt       cells[2], rank_grid[2];
+  const char    *failure; /* why the run stopped early, or NULL */
 } RunSummary;
 
 /* Creates -output_dir and starts diagnostics.csv (collective). */
@@ -32,8 +33,9 @@ PetscErrorCode OutputDestroy(Output *out);
 /* One snapshot of the table's snapshot fields plus the pressure (collective). */
 PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParams *par, PetscReal t);
 /* One diagnostics.csv row (collective): time, dt, steps, fluid particles, energies, max |v|, max |rho/rho0 - 1|,
-   and fluid particles outside the tank (leaked through a wall). */
-PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *scene, PetscReal t, PetscReal dt, PetscInt step);
+   fluid particles outside the tank (leaked through a wall), and those removed so far after leaving an open tank
+   over its walls. */
+PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *scene, PetscReal t, PetscReal dt, PetscInt step, PetscInt removed);
 /* summary.json (rank 0): the run, every parameter, and the options used. */
 PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunSummary *s);
 #endif

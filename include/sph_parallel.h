@@ -99,6 +99,7 @@ typedef struct {
   PetscReal  cfl, h, c0;          /* the coming step is at most cfl h / c0 long */
   PetscReal *xref;                /* positions at the last migration */
   PetscInt   cap, count;
+  PetscBool  force;               /* migrate at the next test whatever the drift (particles were removed) */
 } Migrator;
 
 /* Records the invariants and reference positions of the swarm as laid. */
@@ -107,4 +108,8 @@ PetscErrorCode MigratorDestroy(Migrator *mg);
 /* Migrates if some particle may pass dist during the coming step (vmax: the fastest speed of the last step on this
    rank); errors naming the step and time if a position is not finite or the particle set changed. */
 PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *migrated);
+/* Removes the n owned particles at the ascending local indices idx from the swarm (collective: every rank calls
+   it, n may be 0), takes them out of the conserved invariants and forces a migration at the next test. *removed:
+   how many went, over all ranks. */
+PetscErrorCode MigratorRemove(Migrator *mg, DM sw, PetscInt n, const PetscInt *idx, PetscInt *removed);
 #endif

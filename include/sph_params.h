@@ -24,7 +24,8 @@ typedef struct {
   /* boundaries */
   PetscInt  wall_rows;  /* rows of fixed boundary particles */
   PetscBool boundary_clamp; /* boundary density never below rho0 (DualSPHysics; off: the seed's scheme) */
-  /* time */
+  /* time and the checks every step makes */
+  PetscReal max_density_dev; /* a fluid particle with |rho/rho0 - 1| beyond this stops the run */
   PetscReal cfl;
   PetscReal tfinal;     /* s */
   PetscInt  max_steps;  /* stop after this many steps (-1: no limit) */

@@ -33,6 +33,8 @@ typedef struct Scene {
   PetscReal tank_lo[2], tank_hi[2]; /* bounds of the first wall rows and the wall top: fluid below tank_hi[1] and
                                        outside [tank_lo, tank_hi] has leaked through a wall */
   PetscReal H;                      /* representative depth for the equation of state, m */
+  PetscBool roof;                   /* closed above: nothing may leave the cell grid (open: splashes over the walls
+                                       that leave the grid are removed and counted) */
   void     *ctx;
   /* lays every particle once (called on every rank; the sink keeps those the rank owns) */
   PetscErrorCode (*lay)(struct Scene *, const SPHParams *, ParticleSink *);

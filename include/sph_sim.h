@@ -7,6 +7,15 @@
 #include "sph_scene.h"
 #include "sph_parallel.h"
 #include "sph_rates.h"
+#include "sph_health.h"
+
+/* Why and where a step failed (the same on every rank once SimStep returns). */
+typedef struct {
+  SPHHealth  cause;               /* SPH_HEALTHY: no failure */
+  PetscInt   step, kind;
+  PetscReal  t, x[2], v[2], rho;
+  PetscInt64 gid;
+} SimFault;
 
 typedef struct Sim {
   MPI_Comm    comm;
@@ -26,6 +35,11 @@ typedef struct Sim {
   PetscInt    cap;
   PetscReal  *x0, *v0, *rho0;
   PetscReal   vmax_prev;          /* fastest fluid particle of the last step on this rank */
+  /* the checks every step makes */
+  SPHHealthLimits health;
+  SimFault    fault;
+  PetscInt    nremoved;           /* fluid particles that left an open tank over its walls, all ranks */
+  PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
 } Sim;
 
@@ -39,8 +53,13 @@ PetscErrorCode   SimRegisterEvents(void);
 /* Reads the options, builds the scene, decomposes and lays the particles (src/driver/setup.c). */
 PetscErrorCode SimCreate(MPI_Comm comm, Sim **sim);
 PetscErrorCode SimDestroy(Sim **sim);
-/* One step of the predictor-corrector with the variable time step; dt is clipped so t never passes tfinal. */
+/* One step of the predictor-corrector with the variable time step; dt is clipped so t never passes tfinal.
+   Afterwards every particle is checked (finite values, density within -sph_max_density_dev, inside the solids
+   and the cell grid): on failure sim->fault says why and where, and a further SimStep is an error. Fluid that
+   left an open tank over its walls is removed and counted in sim->nremoved. */
 PetscErrorCode SimStep(Sim *sim);
+/* The failure as a message naming step, time, particle, position and cause, with what to change. */
+PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */
 PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2]);
 /* The whole run: steps to tfinal (or -sph_max_steps) with measurements, output, progress line and summary

@@ -148,3 +148,24 @@ add_test(NAME piston_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_paddl
 set_tests_properties(piston_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP pist TIMEOUT 1500 COST 300)
 set_tests_properties(piston_check PROPERTIES LABELS validation FIXTURES_REQUIRED pist TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
+# ---- stress: the checks every step makes, on cases built to fail, and on a healthy run that loses splash ----
+# The dam break at -sph_cfl 1 (accepted, but beyond the scheme's stable range): the density check stops it at
+# step 39; with that check relaxed, the leak check stops it at step 98 (a particle through the bed). Each must
+# exit non-zero with the cause, a last snapshot and the failure in summary.json.
+set(STRESS_DB -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -sph_dx 0.003 -sph_cfl 1.0 -sph_tfinal 0.1 -quiet)
+add_test(NAME stress_density COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_failure.py
+         ${RUNDIR}/stress_density --expect "weakly compressible" -- ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${STRESS_DB}
+         -output_dir ${RUNDIR}/stress_density)
+add_test(NAME stress_leak COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_failure.py
+         ${RUNDIR}/stress_leak --expect "went through a solid.*time step is too large" -- ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${STRESS_DB}
+         -sph_max_density_dev 10 -output_dir ${RUNDIR}/stress_leak)
+set_tests_properties(stress_density stress_leak PROPERTIES PROCESSORS 2 LABELS "stress;quick" TIMEOUT 300)
+# A short open tank whose dam-break surge splashes over the end wall and out of the cell grid: the run ends
+# normally and the particles that left are removed and counted (4 of 960, measured), none through a wall.
+add_test(NAME stress_overtop_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -scene dambreak -dambreak_width 0.1 -dambreak_height 0.06
+         -tank_length 0.2 -tank_height 0.06 -sph_dx 0.0025 -sph_alpha 0.01 -sph_delta 0.1 -sph_tfinal 0.6 -output_diag_interval 0.02
+         -output_dir ${RUNDIR}/stress_overtop -quiet)
+add_test(NAME stress_overtop_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_removed.py ${RUNDIR}/stress_overtop --min 1)
+set_tests_properties(stress_overtop_np2 PROPERTIES PROCESSORS 2 LABELS "stress;quick" FIXTURES_SETUP ovtop TIMEOUT 300)
+set_tests_properties(stress_overtop_check PROPERTIES LABELS "stress;quick" FIXTURES_REQUIRED ovtop TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")

@@ -6,6 +6,7 @@
 #include "sph_eos.h"
 #include "sph_integrator.h"
 #include "sph_damping.h"
+#include "sph_health.h"
 
 static double LatticeSum(double hc)
 {
@@ -142,6 +143,30 @@ START_TEST(damping_zone_profile)
 }
 END_TEST
 
+/* Every cause of the per-step check fires on a state built for it, in order of severity, and a healthy
+   particle passes. */
+START_TEST(health_classification)
+{
+  const SPHHealthLimits open = {{-0.1, -0.1}, {1.1, 0.8}, 0.5, 1, 1000.0, 0.1}, closed = {{-0.1, -0.1}, {1.1, 0.8}, 0.5, 0, 1000.0, 0.1};
+  const double          x[2] = {0.5, 0.2}, v[2] = {0.3, -0.1}, nan_x[2] = {NAN, 0.2}, inf_v[2] = {INFINITY, 0};
+  const double          above[2] = {1.2, 0.6}, below[2] = {0.5, -0.2}, side_low[2] = {-0.2, 0.3};
+
+  ck_assert_int_eq(sph_health(&open, x, v, 1005.0, 1, 0), SPH_HEALTHY);
+  ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 1, 0), SPH_FAULT_NONFINITE);
+  ck_assert_int_eq(sph_health(&open, x, inf_v, 1000.0, 1, 0), SPH_FAULT_NONFINITE);
+  ck_assert_int_eq(sph_health(&open, x, v, NAN, 0, 0), SPH_FAULT_NONFINITE);  /* boundaries: density only */
+  ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 0, 0), SPH_HEALTHY);
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 0), SPH_FAULT_DENSITY);
+  ck_assert_int_eq(sph_health(&open, x, v, 850.0, 1, 0), SPH_FAULT_DENSITY);   /* stretched too */
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 0, 0), SPH_HEALTHY);        /* not for boundaries */
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 1), SPH_FAULT_LEAK);     /* a leak outranks density */
+  ck_assert_int_eq(sph_health(&open, above, v, 1000.0, 1, 0), SPH_LEFT_TOP);   /* over the wall of an open tank */
+  ck_assert_int_eq(sph_health(&closed, above, v, 1000.0, 1, 0), SPH_FAULT_OUTSIDE);
+  ck_assert_int_eq(sph_health(&open, below, v, 1000.0, 1, 1), SPH_FAULT_OUTSIDE); /* through the bed */
+  ck_assert_int_eq(sph_health(&open, side_low, v, 1000.0, 1, 1), SPH_FAULT_OUTSIDE); /* through a wall, below its top */
+}
+END_TEST
+
 int main(void)
 {
   Suite   *s  = suite_create("physics");
@@ -155,6 +180,7 @@ int main(void)
   tcase_add_test(tc, eos_round_trip_and_sound_speed);
   tcase_add_test(tc, predictor_corrector_second_order);
   tcase_add_test(tc, damping_zone_profile);
+  tcase_add_test(tc, health_classification);
   suite_add_tcase(s, tc);
   sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);

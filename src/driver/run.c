@@ -26,7 +26,7 @@ static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscReal *next
     while (Due(sim->t, *next_snap)) *next_snap += par->output_interval;
   }
   if (diag) {
-    PetscCall(OutputDiagnostics(out, &P, par, &sim->scene, sim->t, sim->dt, sim->step));
+    PetscCall(OutputDiagnostics(out, &P, par, &sim->scene, sim->t, sim->dt, sim->step, sim->nremoved));
     if (sim->scene.monitor) PetscCall(sim->scene.monitor(&sim->scene, par, &P, sim->t, PETSC_FALSE));
     while (Due(sim->t, *next_diag)) *next_diag += par->diag_interval;
   }
@@ -62,6 +62,7 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(Measure(sim, &out, &pr, &next_snap, &next_diag, done));
     if (done) break;
     PetscCall(SimStep(sim));
+    if (sim->fault.cause != SPH_HEALTHY) break;
     PetscCall(PetscTime(&tnow));
     if (!par->quiet && tnow - tlast > 5.0) {
       const PetscReal frac = par->tfinal > 0 ? sim->t / par->tfinal : 1.0;
@@ -71,7 +72,21 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}};
+  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL};
+  if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
+    char      msg[1024];
+    ParticleView P;
+    PetscCall(SimGetParticles(sim, &P));
+    PetscCall(OutputSnapshot(&out, &P, par, sim->t));
+    PetscCall(OutputDiagnostics(&out, &P, par, &sim->scene, sim->t, sim->dt, sim->step, sim->nremoved));
+    PetscCall(SimRestoreParticles(sim, &P));
+    PetscCall(SimFaultMessage(sim, msg, sizeof(msg)));
+    sum.failure = msg;
+    PetscCall(OutputSummary(&out, par, &sum));
+    PetscCall(ProbesDestroy(&pr));
+    PetscCall(OutputDestroy(&out));
+    SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "%s Last state: snapshot %" PetscInt_FMT " in %s.", msg, out.nsnap - 1, par->output_dir);
+  }
   PetscCall(OutputSummary(&out, par, &sum));
   PetscCall(PetscPrintf(sim->comm, "sphwave: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %.3g fluid particle-steps/s; output in %s\n", sim->step, (double)sim->t, (double)(tnow - t0), (double)(tnow > t0 ? sim->mig.inv.nfluid * (double)sim->step / (tnow - t0) : 0.0), par->output_dir));
   PetscCall(ProbesDestroy(&pr));

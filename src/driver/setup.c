@@ -157,6 +157,14 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   PetscCall(CellListCreate(&sim->dec, &sim->cl));
   PetscCall(Lay(sim));
   PetscCall(MigratorCreate(sim->sw, skin_dist, sim->par.cfl, sim->par.h, sim->par.c0, &sim->mig));
+  for (int d = 0; d < 2; d++) {
+    sim->health.lo[d] = sim->scene.lo[d];
+    sim->health.hi[d] = sim->scene.hi[d];
+  }
+  sim->health.wall_top        = sim->scene.tank_hi[1];
+  sim->health.open_top        = !sim->scene.roof;
+  sim->health.rho0            = sim->par.rho0;
+  sim->health.max_density_dev = sim->par.max_density_dev;
   PetscCheck(sim->mig.inv.nfluid > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene %s laid no fluid particles: check -sph_dx %g against the scene's sizes", sim->scene.name, (double)sim->par.dx);
   *simp = sim;
   PetscFunctionReturn(0);

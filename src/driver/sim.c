@@ -163,22 +163,46 @@ static PetscErrorCode PhaseCorrect(Sim *sim, PetscReal dt)
   PetscFunctionReturn(0);
 }
 
+/* Room for one more leaver. */
+static PetscErrorCode PushLeaver(Sim *sim, PetscInt p)
+{
+  PetscFunctionBeginUser;
+  if (sim->nleave == sim->cap_leave) {
+    PetscInt *n;
+    sim->cap_leave = 2 * sim->cap_leave + 64;
+    PetscCall(PetscMalloc1(sim->cap_leave, &n));
+    PetscCall(PetscArraycpy(n, sim->leave, sim->nleave));
+    PetscCall(PetscFree(sim->leave));
+    sim->leave = n;
+  }
+  sim->leave[sim->nleave++] = p;
+  PetscFunctionReturn(0);
+}
+
 /* Eq. 10, q^{n+1} = 2 q^{n+1/2} - q^n; then the damping zone (after the step, so the scheme of eqs. 7-10 is
-   untouched outside it) and the fastest speed, which bounds the next step's drift for the migration test. */
-static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt)
+   untouched outside it), the fastest speed, which bounds the next step's drift for the migration test, and the
+   health of every particle at t1 = t + dt (*worst: the local index of the most severe fault, or -1; *wcause: that
+   fault). */
+static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt *worst, SPHHealth *wcause)
 {
   ParticleView       P;
   const DampingZone *zone = &sim->scene.damping;
+  const Scene       *sc   = &sim->scene;
   const PetscBool    damp = zone->rate > 0;
   PetscReal          vmax2 = 0;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.integrate, 0, 0, 0, 0));
   PetscCall(SimGetParticles(sim, &P));
+  sim->nleave = 0;
+  *worst      = -1;
+  *wcause     = SPH_HEALTHY;
   for (PetscInt p = 0; p < P.n; p++) {
     P.rho[p] = sph_pc_final(P.rho[p], sim->rho0[p]);
     if (P.kind[p] != SPH_KIND_FLUID) {
       P.rho[p] = BoundaryDensity(&sim->par, P.rho[p]);
+      if (!PetscIsInfOrNanReal(P.rho[p])) continue;
+      if (*wcause < SPH_FAULT_NONFINITE) { *wcause = SPH_FAULT_NONFINITE; *worst = p; }
       continue;
     }
     for (int d = 0; d < 2; d++) {
@@ -191,10 +215,46 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt)
       P.v[2 * p + 1] *= f;
     }
     vmax2 = PetscMax(vmax2, P.v[2 * p] * P.v[2 * p] + P.v[2 * p + 1] * P.v[2 * p + 1]);
+    {
+      const SPHHealth hs = sph_health(&sim->health, &P.x[2 * p], &P.v[2 * p], P.rho[p], 1, sc->leaked(sc, t1, P.x[2 * p], P.x[2 * p + 1]));
+      if (hs == SPH_LEFT_TOP) PetscCall(PushLeaver(sim, p));
+      else if (hs > *wcause) { *wcause = hs; *worst = p; }
+    }
   }
   PetscCall(SimRestoreParticles(sim, &P));
   sim->vmax_prev = PetscSqrtReal(vmax2);
   PetscCall(PetscLogEventEnd(SimLogEvents.integrate, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* One collective verdict on the step: the most severe fault of any rank goes to sim->fault on every rank; fluid
+   that left over the walls of an open tank is removed. Costs one small reduction when all is well. */
+static PetscErrorCode PhaseCheck(Sim *sim, PetscInt worst, SPHHealth cause, PetscReal t1)
+{
+  PetscInt64 loc[2] = {0, sim->nleave}, glob[2];
+
+  PetscFunctionBeginUser;
+  if (worst >= 0) loc[0] = ((PetscInt64)cause << 32) | (PetscInt64)sim->rank; /* most severe first, then the highest rank */
+  PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_INT64, MPI_MAX, sim->comm));
+  if (glob[0]) {
+    const PetscMPIInt owner = (PetscMPIInt)(glob[0] & 0xffffffff);
+    PetscReal         rec[9] = {0};
+    if (sim->rank == owner) {
+      ParticleView P;
+      PetscCall(SimGetParticles(sim, &P));
+      rec[0] = P.x[2 * worst]; rec[1] = P.x[2 * worst + 1]; rec[2] = P.v[2 * worst]; rec[3] = P.v[2 * worst + 1];
+      rec[4] = P.rho[worst]; rec[5] = (PetscReal)P.gid[worst]; rec[6] = (PetscReal)P.kind[worst];
+      PetscCall(SimRestoreParticles(sim, &P));
+    }
+    PetscCallMPI(MPI_Bcast(rec, 9, MPIU_REAL, owner, sim->comm));
+    sim->fault = (SimFault){(SPHHealth)(glob[0] >> 32), sim->step + 1, (PetscInt)rec[6], t1, {rec[0], rec[1]}, {rec[2], rec[3]}, rec[4], (PetscInt64)rec[5]};
+  }
+  if (glob[1]) {
+    PetscInt removed;
+    PetscCall(MigratorRemove(&sim->mig, sim->sw, sim->nleave, sim->leave, &removed));
+    sim->nremoved += removed;
+    sim->rates_valid = PETSC_FALSE; /* the slots refer to the old local order */
+  }
   PetscFunctionReturn(0);
 }
 
@@ -222,8 +282,11 @@ PetscErrorCode SimStep(Sim *sim)
 {
   const PetscReal t = sim->t;
   PetscReal       dt;
+  PetscInt        worst = -1;
+  SPHHealth       cause = SPH_HEALTHY;
 
   PetscFunctionBeginUser;
+  PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT, sim->fault.step);
   PetscCall(PhaseMigrate(sim));
   PetscCall(Evaluate(sim, t));                /* rates at stage n */
   PetscCall(PhaseTimeStep(sim, &dt));
@@ -231,7 +294,8 @@ PetscErrorCode SimStep(Sim *sim)
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
   PetscCall(Evaluate(sim, t + 0.5 * dt));     /* rates at stage n+1/2 */
   PetscCall(PhaseCorrect(sim, dt));           /* eq. 9 */
-  PetscCall(PhaseFinish(sim, dt));            /* eq. 10 */
+  PetscCall(PhaseFinish(sim, dt, t + dt, &worst, &cause)); /* eq. 10 */
+  PetscCall(PhaseCheck(sim, worst, cause, t + dt));
   PetscCall(PhaseMoveBodies(sim, t + dt));
   sim->dt = dt;
   sim->t  = t + dt;
@@ -261,6 +325,37 @@ PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2])
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len)
+{
+  const SimFault  *f   = &sim->fault;
+  const SPHParams *par = &sim->par;
+  const char      *what = "is fine";
+  char             detail[128], advice[384], cfl[64];
+
+  PetscFunctionBeginUser;
+  detail[0] = advice[0] = 0;
+  PetscCall(PetscSNPrintf(cfl, sizeof(cfl), "reduce -sph_cfl (now %g)", (double)par->cfl));
+  switch (f->cause) {
+  case SPH_FAULT_NONFINITE:
+    what = "has a position, velocity or density that is not finite: the run has blown up";
+    PetscCall(PetscSNPrintf(advice, sizeof(advice), "The time step is too large: %s", cfl));
+    break;
+  case SPH_FAULT_DENSITY:
+    what = "is compressed or stretched beyond the weakly compressible range";
+    PetscCall(PetscSNPrintf(detail, sizeof(detail), " (|rho/rho0 - 1| = %.3g > -sph_max_density_dev %g)", (double)PetscAbsReal(f->rho / par->rho0 - 1.0), (double)par->max_density_dev));
+    PetscCall(PetscSNPrintf(advice, sizeof(advice), "The time step is too large or the pressure too noisy: %s, raise the sound speed (-sph_bcoef, now %g) or add density diffusion (-sph_delta 0.1, now %g)", cfl, (double)par->bcoef, (double)par->delta));
+    break;
+  case SPH_FAULT_LEAK:
+  case SPH_FAULT_OUTSIDE:
+    what = f->cause == SPH_FAULT_LEAK ? "went through a solid" : "left the cell grid through a wall, the bed or the roof";
+    PetscCall(PetscSNPrintf(advice, sizeof(advice), "Particles penetrating the boundary mean the time step is too large (Dalrymple & Knio 2001): %s", cfl));
+    break;
+  default: break;
+  }
+  PetscCall(PetscSNPrintf(msg, len, "The run failed at step %" PetscInt_FMT ", t = %.6g s: %s particle %" PetscInt64_FMT " at (%.6g, %.6g) m, velocity (%.3g, %.3g) m/s, density %.6g kg/m^3, %s%s. %s.", f->step, (double)f->t, f->kind == SPH_KIND_FLUID ? "fluid" : "boundary", f->gid, (double)f->x[0], (double)f->x[1], (double)f->v[0], (double)f->v[1], (double)f->rho, what, detail, advice));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SimDestroy(Sim **simp)
 {
   Sim *sim = *simp;
@@ -268,6 +363,7 @@ PetscErrorCode SimDestroy(Sim **simp)
   PetscFunctionBeginUser;
   if (!sim) PetscFunctionReturn(0);
   PetscCall(PetscFree3(sim->x0, sim->v0, sim->rho0));
+  PetscCall(PetscFree(sim->leave));
   PetscCall(DMDestroy(&sim->sw));
   PetscCall(SPHSlotsDestroy(&sim->slots));
   PetscCall(CellListDestroy(&sim->cl));

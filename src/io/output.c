@@ -17,7 +17,7 @@ PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out)
     PetscCall(PetscSNPrintf(path, sizeof(path), "%s/diagnostics.csv", par->output_dir));
     out->diag = fopen(path, "w");
     PetscCheck(out->diag, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
-    fprintf(out->diag, "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles\n");
+    fprintf(out->diag, "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles,removed_particles\n");
   }
   PetscFunctionReturn(0);
 }
@@ -55,7 +55,7 @@ PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParam
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *sc, PetscReal t, PetscReal dt, PetscInt step)
+PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *sc, PetscReal t, PetscReal dt, PetscInt step, PetscInt removed)
 {
   PetscReal ls[4] = {0, 0, 0, 0}, gs[4], lm[2] = {0, 0}, gm[2];
 
@@ -73,7 +73,7 @@ PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHPa
   PetscCallMPI(MPI_Allreduce(ls, gs, 4, MPIU_REAL, MPI_SUM, out->comm));
   PetscCallMPI(MPI_Allreduce(lm, gm, 2, MPIU_REAL, MPI_MAX, out->comm));
   if (out->diag) {
-    fprintf(out->diag, "%.8e,%.6e,%" PetscInt_FMT ",%.0f,%.10e,%.10e,%.6e,%.6e,%.0f\n", (double)t, (double)dt, step, (double)gs[0], (double)gs[1], (double)gs[2], (double)PetscSqrtReal(gm[0]), (double)gm[1], (double)gs[3]);
+    fprintf(out->diag, "%.8e,%.6e,%" PetscInt_FMT ",%.0f,%.10e,%.10e,%.6e,%.6e,%.0f,%" PetscInt_FMT "\n", (double)t, (double)dt, step, (double)gs[0], (double)gs[1], (double)gs[2], (double)PetscSqrtReal(gm[0]), (double)gm[1], (double)gs[3], removed);
     fflush(out->diag);
   }
   PetscFunctionReturn(0);
@@ -126,6 +126,11 @@ PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunS
     fprintf(f, "  \"parameters\": ");
     JsonParameters(f, par);
     fprintf(f, ",\n  \"cell_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n  \"rank_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n", s->cells[0], s->cells[1], s->rank_grid[0], s->rank_grid[1]);
+    if (s->failure) {
+      fprintf(f, "  \"failure\": ");
+      JsonString(f, s->failure);
+      fprintf(f, ",\n");
+    }
     fprintf(f, "  \"options\": ");
     JsonString(f, opts);
     fprintf(f, "\n}\n");

@@ -58,6 +58,36 @@ PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h,
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode MigratorRemove(Migrator *mg, DM sw, PetscInt n, const PetscInt *idx, PetscInt *removed)
+{
+  ParticleView P;
+  PetscInt64   li[4] = {0, 0, 0, 0}, gi[4];
+  PetscReal    lm = 0, gm;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetView(sw, &P));
+  for (PetscInt k = 0; k < n; k++) {
+    const PetscInt p  = idx[k];
+    const uint64_t id = (uint64_t)P.gid[p];
+    li[P.kind[p] == SPH_KIND_FLUID ? 0 : 1]++;
+    li[2] += P.gid[p];
+    li[3] = (PetscInt64)((uint64_t)li[3] + id * id);
+    lm += P.m[p];
+  }
+  PetscCall(ParticlesRestoreView(sw, &P));
+  for (PetscInt k = n - 1; k >= 0; k--) PetscCall(DMSwarmRemovePointAtIndex(sw, idx[k])); /* the last point fills the gap */
+  PetscCallMPI(MPI_Allreduce(li, gi, 4, MPIU_INT64, MPI_SUM, P.comm));
+  PetscCallMPI(MPI_Allreduce(&lm, &gm, 1, MPIU_REAL, MPI_SUM, P.comm));
+  mg->inv.nfluid -= (PetscInt)gi[0];
+  mg->inv.nbound -= (PetscInt)gi[1];
+  mg->inv.idsum -= gi[2];
+  mg->inv.idsq = (PetscInt64)((uint64_t)mg->inv.idsq - (uint64_t)gi[3]);
+  mg->inv.mass -= gm;
+  mg->force = gi[0] + gi[1] > 0 ? PETSC_TRUE : mg->force; /* the reference positions no longer match the indices */
+  *removed  = (PetscInt)(gi[0] + gi[1]);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode MigratorDestroy(Migrator *mg)
 {
   PetscFunctionBeginUser;
@@ -110,7 +140,8 @@ PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal
   PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, comm));
   PetscCheck(!PetscIsInfOrNanReal(glob[0]), comm, PETSC_ERR_FP, "Particle position is NaN or Inf at step %" PetscInt_FMT ", t = %g s: the run has blown up (try a smaller -sph_cfl)", step, (double)t);
   /* the coming step moves a particle by at most about vmax * dt, with dt <= cfl h / c0 */
-  *migrated = glob[0] + 2.0 * glob[1] * mg->cfl * mg->h / mg->c0 > mg->dist ? PETSC_TRUE : PETSC_FALSE;
+  *migrated = mg->force || glob[0] + 2.0 * glob[1] * mg->cfl * mg->h / mg->c0 > mg->dist ? PETSC_TRUE : PETSC_FALSE;
+  mg->force = PETSC_FALSE;
   if (*migrated) PetscCall(Migrate(mg, sw, dec, step));
   PetscFunctionReturn(0);
 }

@@ -23,6 +23,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_kgc", kgc, SPH_PARAM_BOOL, "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme"),
   ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1)"),
   ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
+  ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01"),
   ENTRY("-sph_cfl", cfl, SPH_PARAM_REAL, "Time-step factor on Monaghan's force and acoustic criteria (1)"),
   ENTRY("-sph_tfinal", tfinal, SPH_PARAM_REAL, "End time (s)"),
   ENTRY("-sph_max_steps", max_steps, SPH_PARAM_INT, "Stop after this many steps; -1 for no limit (1)"),
@@ -53,6 +54,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->boundary_clamp  = PETSC_FALSE;
   par->kgc             = PETSC_FALSE;
   par->cfl             = 0.3;
+  par->max_density_dev = 0.1;
   par->tfinal          = 1.0;
   par->max_steps       = -1;
   par->output_interval = 0.0;
@@ -88,6 +90,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must be in [0, 1] (usual 0.1)", (double)par->delta);
   PetscCheck(par->wall_rows >= 1 && par->wall_rows <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_wall_rows %" PetscInt_FMT " must be in [1, 8]", par->wall_rows);
+  PetscCheck(par->max_density_dev > 0 && par->max_density_dev <= 10.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_max_density_dev %g must be in (0, 10] (weakly compressible flow stays near 0.01)", (double)par->max_density_dev);
   PetscCheck(par->cfl > 0 && par->cfl <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)par->cfl);
   PetscCheck(par->tfinal >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_tfinal %g must be >= 0 s", (double)par->tfinal);
   PetscCheck(par->output_interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_interval %g must be >= 0 s", (double)par->output_interval);

@@ -62,6 +62,7 @@ static PetscErrorCode FlumeLayFluid(const FlumeCtx *c, const SPHParams *par, Par
     const PetscReal X   = c->sol_H > 0 ? c->sol_x0 + sph_solitary_position(c->sol_H, d, xs - c->sol_x0) : xs;
     const PetscReal eta = c->sol_H > 0 ? sph_solitary_eta(c->sol_H, d, X - c->sol_x0) : 0.0;
     if (X > L - 0.5 * dx * (1.0 - 1e-9)) break;
+    if (X < 0) continue; /* a wave placed near the paddle shifts its tail columns behind the face: not fluid */
     for (PetscInt j = 0; j < nj; j++) {
       const PetscReal y = (j + 0.5) * dx * (d + eta) / d;
       if (!FlumeClear(c, par, X, y)) continue;
@@ -305,6 +306,7 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   scene->body_force  = SceneBodyForceGravity;
   TankSetExtent(&c->tank, par, scene);
   scene->leaked      = FlumeLeaked; /* after the tank's own test */
+  scene->roof        = c->roof;
   scene->lo[0] -= c->back_cols * dx;
   if (c->roof) scene->hi[1] = c->tank.height + (par->wall_rows + 1) * dx + 2.0 * par->h;
   PetscFunctionReturn(0);

@@ -1,0 +1,37 @@
+/* What makes a particle's state unusable, as a pure function of its values, so that every step can check every
+   particle cheaply and a unit test can check the classification without MPI. A fluid particle above the walls
+   and outside the cell grid of a tank open at the top has left the tank (a splash): it is removed and counted,
+   not a failure. */
+#ifndef SPHWAVE_HEALTH_H
+#define SPHWAVE_HEALTH_H
+#include <math.h>
+
+typedef enum {
+  SPH_HEALTHY = 0,
+  SPH_LEFT_TOP,       /* left the tank over the walls of an open tank: removed and counted */
+  SPH_FAULT_DENSITY,  /* |rho/rho0 - 1| beyond the bound: no longer weakly compressible */
+  SPH_FAULT_LEAK,     /* went through a solid */
+  SPH_FAULT_OUTSIDE,  /* outside the cell grid, not over the top */
+  SPH_FAULT_NONFINITE /* NaN or Inf in position, velocity or density */
+} SPHHealth;
+
+/* The box a particle must stay in: the cell grid, the top of the walls and whether the tank is open above. */
+typedef struct {
+  double lo[2], hi[2];
+  double wall_top;
+  int    open_top;
+  double rho0, max_density_dev;
+} SPHHealthLimits;
+
+/* fluid: 1 for fluid particles (the others are only checked for finite density); leaked: the scene's test of
+   this position. The most severe cause comes first. */
+static inline SPHHealth sph_health(const SPHHealthLimits *lim, const double x[2], const double v[2], double rho, int fluid, int leaked)
+{
+  if (!isfinite(rho) || (fluid && !(isfinite(x[0]) && isfinite(x[1]) && isfinite(v[0]) && isfinite(v[1])))) return SPH_FAULT_NONFINITE;
+  if (!fluid) return SPH_HEALTHY;
+  if (x[0] < lim->lo[0] || x[0] > lim->hi[0] || x[1] < lim->lo[1] || x[1] > lim->hi[1]) return lim->open_top && x[1] > lim->wall_top ? SPH_LEFT_TOP : SPH_FAULT_OUTSIDE;
+  if (leaked) return SPH_FAULT_LEAK;
+  if (fabs(rho / lim->rho0 - 1.0) > lim->max_density_dev) return SPH_FAULT_DENSITY;
+  return SPH_HEALTHY;
+}
+#endif
