@@ -24,10 +24,11 @@ typedef struct {
 
 /* Reads and checks -measure_interval, -gauge_x, -probe_xy (no files). */
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const Scene *scene, Probes *pr);
-/* The above, then opens the CSV files on rank 0. */
-PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *scene, Probes *pr);
+/* The above, then opens the CSV files on rank 0; probes.csv first says where each probe sits, from the particles
+   as laid (collective). */
+PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *scene, const ParticleView *P, Probes *pr);
 PetscErrorCode ProbesDestroy(Probes *pr);
-/* Samples every instrument at time t (collective); F: the force on each body of the scene. The run calls it when
-   the sampling time is due. */
-PetscErrorCode ProbesSample(Probes *pr, const ParticleView *P, const SPHParams *par, Scene *scene, PetscReal t, const PetscReal F[][2]);
+/* Samples every instrument at time t (collective); f: the body force per unit mass, F: the force on each body of
+   the scene. The run calls it when the sampling time is due. */
+PetscErrorCode ProbesSample(Probes *pr, const ParticleView *P, const SPHParams *par, Scene *scene, PetscReal t, const PetscReal f[2], const PetscReal F[][2]);
 #endif

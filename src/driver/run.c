@@ -31,7 +31,9 @@ static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscReal *next
     while (Due(sim->t, *next_diag)) *next_diag += par->diag_interval;
   }
   if (probe) {
-    PetscCall(ProbesSample(pr, &P, par, &sim->scene, sim->t, (const PetscReal(*)[2])F));
+    PetscReal f[2];
+    PetscCall(sim->scene.body_force(&sim->scene, par, sim->t, f));
+    PetscCall(ProbesSample(pr, &P, par, &sim->scene, sim->t, f, (const PetscReal(*)[2])F));
     while (Due(sim->t, pr->next)) pr->next += pr->interval;
   }
   PetscCall(SimRestoreParticles(sim, &P));
@@ -51,7 +53,12 @@ PetscErrorCode SimRun(Sim *sim)
 
   PetscFunctionBeginUser;
   PetscCall(OutputCreate(sim->comm, par, &out));
-  PetscCall(ProbesCreate(sim->comm, par, &sim->scene, &pr));
+  {
+    ParticleView P;
+    PetscCall(SimGetParticles(sim, &P));
+    PetscCall(ProbesCreate(sim->comm, par, &sim->scene, &P, &pr));
+    PetscCall(SimRestoreParticles(sim, &P));
+  }
   PetscCall(PetscPrintf(sim->comm, "sphwave: scene %s, %" PetscInt_FMT " fluid + %" PetscInt_FMT " boundary particles on %d ranks (%" PetscInt_FMT " x %" PetscInt_FMT "), cells %" PetscInt_FMT " x %" PetscInt_FMT ", dx %g m, h %g m, c0 %g m/s\n", sim->scene.name, sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm, sim->dec.pn, sim->dec.M, sim->dec.N, (double)par->dx, (double)par->h, (double)par->c0));
   PetscCall(PetscLogStageRegister("TimeLoop", &stage));
   PetscCall(PetscLogStagePush(stage));

@@ -30,7 +30,7 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   PetscCall(PetscOptionsReal("-measure_interval", "Simulated time between samples of gauges, probes, forces, run-up and paddle (s); default: the diagnostics interval", "", pr->interval, &pr->interval, NULL));
   PetscCall(PetscOptionsRealArray("-gauge_x", "Wave gauges: free-surface elevation above the still water at these x (m), comma-separated", "", pr->gx, &pr->ngauge, &set));
   if (!set) pr->ngauge = 0;
-  PetscCall(PetscOptionsRealArray("-probe_xy", "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure", "", pr->pxy, &pr->nprobe, &set));
+  PetscCall(PetscOptionsRealArray("-probe_xy", "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure extrapolated to the point along the body force, so a probe on a wall, the bed or a body (corners too) reads what the surface feels", "", pr->pxy, &pr->nprobe, &set));
   if (!set) pr->nprobe = 0;
   PetscOptionsEnd();
   PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s", (double)pr->interval);
@@ -47,10 +47,40 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc, Probes *pr)
+/* Where each probe sits, from the laid particles: the nearest boundary particle and its solid (collective). A
+   probe within a spacing of it is on that solid's surface (its first row lies half a spacing inside). */
+static PetscErrorCode ProbesLocate(Probes *pr, const ParticleView *P, const SPHParams *par, const Scene *sc, FILE *f)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt q = 0; q < pr->nprobe; q++) {
+    struct {
+      double d;
+      int    body;
+    } loc = {PETSC_MAX_REAL, -2}, glob;
+    for (PetscInt p = 0; p < P->n; p++) {
+      if (P->kind[p] == SPH_KIND_FLUID) continue;
+      const double d = PetscSqrtReal(PetscSqr(P->x[2 * p] - pr->pxy[2 * q]) + PetscSqr(P->x[2 * p + 1] - pr->pxy[2 * q + 1]));
+      if (d < loc.d) { loc.d = d; loc.body = (int)P->body[p]; }
+    }
+    PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MINLOC, pr->comm));
+    if (f) {
+      const char *name = glob.body >= 0 ? sc->body[glob.body].name : (glob.body == SPH_NO_BODY ? "tank wall or bed" : "no solid");
+      if (glob.d <= par->dx) fprintf(f, "# probe %" PetscInt_FMT " at x %.6g y %.6g m: on the surface of the %s (nearest boundary particle %.3g m away)\n", q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], name, glob.d);
+      else fprintf(f, "# probe %" PetscInt_FMT " at x %.6g y %.6g m: in the fluid region, %.3g m from the nearest solid (%s)\n", q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], glob.d, name);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc, const ParticleView *P, Probes *pr)
 {
   PetscFunctionBeginUser;
   PetscCall(ProbesSetFromOptions(comm, par, sc, pr));
+  if (pr->nprobe && !pr->rank) {
+    PetscCall(OpenCSV(par, "probes.csv", &pr->fp));
+    fprintf(pr->fp, "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry\n");
+  }
+  if (pr->nprobe) PetscCall(ProbesLocate(pr, P, par, sc, pr->fp));
   if (pr->rank) PetscFunctionReturn(0);
   if (pr->ngauge) {
     PetscCall(OpenCSV(par, "gauges.csv", &pr->fg));
@@ -59,7 +89,6 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     fprintf(pr->fg, "\n");
   }
   if (pr->nprobe) {
-    PetscCall(OpenCSV(par, "probes.csv", &pr->fp));
     fprintf(pr->fp, "t_s");
     for (PetscInt q = 0; q < pr->nprobe; q++) fprintf(pr->fp, ",p_Pa_at_x_%.6g_y_%.6g_m", (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1]);
     fprintf(pr->fp, "\n");
@@ -106,7 +135,7 @@ static PetscReal GaugeSurface(const PetscReal *phi, PetscInt ny, PetscReal y0, P
   return y0 + (k + (phi[k] - 0.5) / (phi[k] - phi[k + 1])) * dy;
 }
 
-PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParams *par, Scene *sc, PetscReal t, const PetscReal F[][2])
+PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParams *par, Scene *sc, PetscReal t, const PetscReal f[2], const PetscReal F[][2])
 {
   const ParticleView P = *view;
   const PetscReal h = par->h, rc = 2.0 * h;
@@ -134,8 +163,9 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
       const PetscReal ex = x - pr->pxy[2 * q], ey = y - pr->pxy[2 * q + 1], r2 = ex * ex + ey * ey;
       if (r2 >= rc * rc) continue;
       {
+        /* hydrostatic extrapolation from the particle to the probe (Adami et al. 2012 extrapolate to walls so) */
         const PetscReal w = V * sph_kernel_w(PetscSqrtReal(r2), h);
-        pl[2 * q] += w * sph_eos_pressure(P.rho[p], par->rho0, par->B, par->gamma);
+        pl[2 * q] += w * (sph_eos_pressure(P.rho[p], par->rho0, par->B, par->gamma) - P.rho[p] * (f[0] * ex + f[1] * ey));
         pl[2 * q + 1] += w;
       }
     }
