@@ -71,6 +71,20 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   }
 }
 
+/* One fluid-boundary pair of the wall extrapolation (Adami et al. 2012): adds to the boundary particle's sums
+   num = sum_f W_bf (p_f + rho_f f.(r_b - r_f)) and den = sum_f W_bf; dx = x_b - x_f, f the body force per unit
+   mass (a moving wall's own acceleration is left out). */
+static inline __attribute__((always_inline)) void sph_iact_wall(PetscReal h, const PetscReal f[2], const SPHPart *pf, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal *num, PetscReal *den)
+{
+  const PetscReal W = sph_kernel_w(PetscSqrtReal(r2), h);
+  *num += W * (pf->p + pf->rho * (f[0] * dx + f[1] * dy));
+  *den += W;
+}
+
+/* The boundary particle's pressure from its sums: the Shepard mean, never below 0 so that a wall never pulls the
+   fluid in; 0 without fluid around. */
+static inline PetscReal sph_wall_pressure(PetscReal num, PetscReal den) { return den > 0 && num > 0 ? num / den : 0.0; }
+
 /* One pair of the correction sums M_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij (Mxx, Mxy, Myy) and the kernel sum
    G_i = sum_j V_j W_ij, V = m/rho. Pairs of two boundary particles are skipped: boundaries keep L = I. */
 static inline __attribute__((always_inline)) void sph_iact_correction(PetscReal h, const SPHPart *pi, const SPHPart *pj, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal *Mi, PetscReal *Mj, PetscReal *Gi, PetscReal *Gj)

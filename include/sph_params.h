@@ -24,6 +24,7 @@ typedef struct {
   /* boundaries */
   PetscInt  wall_rows;  /* rows of fixed boundary particles */
   PetscBool boundary_clamp; /* boundary density never below rho0 (DualSPHysics; off: the seed's scheme) */
+  PetscBool boundary_extrapolate; /* boundary pressure from the fluid around it (Adami et al. 2012); off: the seed */
   /* time and the checks every step makes */
   PetscReal max_density_dev; /* a fluid particle with |rho/rho0 - 1| beyond this stops the run */
   PetscReal cfl;

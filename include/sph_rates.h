@@ -12,11 +12,18 @@ typedef struct {
   SPHPart   *part;
   SPHRate   *rate;
   PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
+  PetscInt   Wcap;
+  PetscReal *wall; /* wall extrapolation: num, den per slot, then the density per slot (-sph_boundary_extrapolate) */
 } SPHSlots;
 
 PetscErrorCode SPHSlotsDestroy(SPHSlots *S);
 /* Copies velocity, density, mass and kind of every slot's particle (owned from own, ghosts from ghost). */
 PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
+/* Wall extrapolation (-sph_boundary_extrapolate): the density of every owned boundary slot from the pressure of
+   the fluid around it (sph_iact_wall), into S->wall + 2 cap (owned fluid slots keep theirs there); after the
+   ghosts' values come from their owners (HaloUpdateSlots, 1 value), SPHWallApply sets them in every boundary slot. */
+PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);
+void           SPHWallApply(SPHSlots *S, const CellList *cl);
 /* Kernel gradient correction L of the owned slots (-sph_kgc); ghosts' L must come from their owners
    (HaloUpdateSlots) before SPHComputeRates. */
 PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par);

@@ -90,6 +90,7 @@ PetscErrorCode SceneBodyForceGravity(Scene *scene, const SPHParams *par, PetscRe
 /* Shared pieces of the rectangular tank (src/scenes/tank.c). */
 typedef struct {
   PetscReal length, height; /* interior [0, length] x [0, height], m */
+  PetscInt  endwall_body;   /* body of the right wall's rows above the bed (forces.csv), or SPH_NO_BODY */
 } TankGeometry;
 /* Reads -tank_length and -tank_height, rounded to whole multiples of dx so walls and fluid share one lattice. */
 PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, const SPHParams *par, TankGeometry *tank, PetscReal default_length, PetscReal default_height);

@@ -126,8 +126,9 @@ END_TEST
 static PetscReal Rand(PetscReal a, PetscReal b) { return a + (b - a) * rand() / (PetscReal)RAND_MAX; }
 
 /* Every variant of the rates (viscosity, diffusion with and without the hydrostatic part, kernel gradient
-   correction) over random fluid, boundary and moving particles, through halo, cell list and variant table, equals
-   the one-sided sum of sph_iact_rates over all other particles (with L from an all-pairs correction sum). */
+   correction, boundary densities by continuity or extrapolated from the fluid) over random fluid, boundary and
+   moving particles, through halo, cell list and variant table, equals the one-sided sum of sph_iact_rates over all
+   other particles (with L and the wall densities from all-pairs sums). */
 START_TEST(rates_match_all_pairs)
 {
   const PetscReal lo[2] = {0, 0}, hi[2] = {0.6, 0.4}, h = 0.02, rc = 2 * h, skin = 0.2 * rc, f[2] = {0.5, -9.81};
@@ -163,24 +164,41 @@ START_TEST(rates_match_all_pairs)
     x[2 * n] = pos[2 * p]; x[2 * n + 1] = pos[2 * p + 1]; v[2 * n] = a->vx; v[2 * n + 1] = a->vy;
     rho[n] = a->rho; m[n] = a->m; kind[n] = a->kind; gidx[n] = p; n++;
   }
-  {
-    ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
-    ck_assert(HaloExchange(&halo, &dec, &own) == 0);
-    ck_assert(CellListBuild(&cl, &dec, n, x, halo.nghost, halo.ghost.x) == 0);
-    ck_assert(SPHSlotsGather(&S, &cl, &own, &halo.ghost) == 0);
-  }
-  /* all-pairs kernel gradient correction of every particle */
+  ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
+  ck_assert(HaloExchange(&halo, &dec, &own) == 0);
+  ck_assert(CellListBuild(&cl, &dec, n, x, halo.nghost, halo.ghost.x) == 0);
+  SPHPart *wall = malloc(sizeof(SPHPart) * N); /* the same set with boundary densities from the fluid around them */
   for (PetscInt i = 0; i < N; i++) {
-    PetscReal M[3] = {0, 0, 0}, G = 0, Ms[3], Gs;
+    PetscReal num = 0, den = 0;
+    wall[i] = all[i];
+    if (all[i].kind == SPH_KIND_FLUID) continue;
     for (PetscInt j = 0; j < N; j++) {
       const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
-      if (j != i && r2 < rc * rc) sph_iact_correction(h, &all[i], &all[j], dx, dy, r2, M, Ms, &G, &Gs);
+      if (all[j].kind == SPH_KIND_FLUID && r2 < rc * rc) sph_iact_wall(h, f, &all[j], dx, dy, r2, &num, &den);
     }
-    sph_correction_finish(M, G, &all[i], h);
-    for (int c = 0; c < 3; c++) L[3 * i + c] = M[c];
+    wall[i].rho = sph_eos_density(sph_wall_pressure(num, den), par.rho0, par.B, par.gamma);
+    wall[i].p   = sph_eos_pressure(wall[i].rho, par.rho0, par.B, par.gamma);
   }
-  for (int variant = 0; variant < 12; variant++) {
-    const int visc = variant % 2, diff = (variant / 2) % 3, kgc = variant / 6;
+  for (int variant = 0; variant < 24; variant++) {
+    const int      extrap = variant / 12;
+    const SPHPart *ref    = extrap ? wall : all;
+    ck_assert(SPHSlotsGather(&S, &cl, &own, &halo.ghost) == 0);
+    if (extrap) {
+      ck_assert(SPHComputeWallDensity(&S, &cl, &par, f) == 0);
+      ck_assert(HaloUpdateSlots(&halo, &dec, &cl, 1, S.wall + 2 * S.Wcap) == 0);
+      SPHWallApply(&S, &cl);
+    }
+    /* all-pairs kernel gradient correction of every particle */
+    for (PetscInt i = 0; i < N; i++) {
+      PetscReal M[3] = {0, 0, 0}, G = 0, Ms[3], Gs;
+      for (PetscInt j = 0; j < N; j++) {
+        const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
+        if (j != i && r2 < rc * rc) sph_iact_correction(h, &ref[i], &ref[j], dx, dy, r2, M, Ms, &G, &Gs);
+      }
+      sph_correction_finish(M, G, &ref[i], h);
+      for (int c = 0; c < 3; c++) L[3 * i + c] = M[c];
+    }
+    const int visc = variant % 2, diff = (variant / 2) % 3, kgc = (variant / 6) % 2;
     SPHIactConsts k;
     PetscReal     scale[4] = {0, 0, 0, 0}, gscale[4];
     nbad = nchecked = 0;
@@ -205,14 +223,16 @@ START_TEST(rates_match_all_pairs)
       SPHRate        want = {0, 0, 0, 0}, scratch = {0, 0, 0, 0};
       for (PetscInt j = 0; j < N; j++) {
         const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
-        if (j != i && r2 < rc * rc) sph_iact_rates(&k, &all[i], &all[j], &L[3 * i], &L[3 * j], dx, dy, r2, &want, &scratch, visc, diff, kgc);
+        if (j != i && r2 < rc * rc) sph_iact_rates(&k, &ref[i], &ref[j], &L[3 * i], &L[3 * j], dx, dy, r2, &want, &scratch, visc, diff, kgc);
       }
-      if (PetscAbsReal(got->drho - want.drho) > 1e-10 * gscale[0] || PetscAbsReal(got->ax - want.ax) > 1e-10 * gscale[1] || PetscAbsReal(got->ay - want.ay) > 1e-10 * gscale[2] || PetscAbsReal(got->mu - want.mu) > 1e-12 * gscale[3]) nbad++;
+      /* written so that a NaN counts as a difference */
+      if (!(PetscAbsReal(got->drho - want.drho) <= 1e-10 * gscale[0] && PetscAbsReal(got->ax - want.ax) <= 1e-10 * gscale[1] && PetscAbsReal(got->ay - want.ay) <= 1e-10 * gscale[2] && PetscAbsReal(got->mu - want.mu) <= 1e-12 * gscale[3])) nbad++;
       nchecked++;
     }
-    ck_assert_msg(AllTrue(nbad == 0), "variant visc %d diff %d kgc %d: %" PetscInt_FMT " of %" PetscInt_FMT " particles differ from the all-pairs sum", visc, diff, kgc, nbad, nchecked);
-    ck_assert_msg(AllTrue(gscale[1] > 0 && gscale[0] > 0), "the sums were all zero");
+    ck_assert_msg(AllTrue(nbad == 0), "variant visc %d diff %d kgc %d wall extrapolation %d: %" PetscInt_FMT " of %" PetscInt_FMT " particles differ from the all-pairs sum", visc, diff, kgc, extrap, nbad, nchecked);
+    ck_assert_msg(AllTrue(gscale[1] > 0 && gscale[0] > 0 && !PetscIsInfOrNanReal(gscale[0] + gscale[1] + gscale[2] + gscale[3])), "the sums were all zero or not finite");
   }
+  free(wall);
   free(all); free(pos); free(L); free(x); free(v); free(rho); free(m); free(kind); free(gidx);
   ck_assert(SPHSlotsDestroy(&S) == 0);
   ck_assert(CellListDestroy(&cl) == 0);

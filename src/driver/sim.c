@@ -53,6 +53,15 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t)
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCall(PetscLogEventBegin(SimLogEvents.rates, 0, 0, 0, 0));
+  if (sim->par.boundary_extrapolate) { /* boundary densities from the fluid around them, ghosts' from their owners */
+    PetscCall(SPHComputeWallDensity(&sim->slots, &sim->cl, &sim->par, f));
+    PetscCall(HaloUpdateSlots(&sim->halo, &sim->dec, &sim->cl, 1, sim->slots.wall + 2 * sim->slots.Wcap));
+    SPHWallApply(&sim->slots, &sim->cl);
+    PetscCall(SimGetParticles(sim, &P)); /* and in the swarm, so snapshots and probes show them */
+    for (PetscInt q = 0; q < P.n; q++)
+      if (P.kind[q] != SPH_KIND_FLUID) P.rho[q] = sim->slots.part[sim->cl.slot[q]].rho;
+    PetscCall(SimRestoreParticles(sim, &P));
+  }
   if (sim->par.kgc) { /* the correction of owned particles, then their ghosts' from the owners */
     PetscCall(SPHComputeCorrection(&sim->slots, &sim->cl, &sim->par));
     PetscCall(HaloUpdateSlots(&sim->halo, &sim->dec, &sim->cl, 3, sim->slots.L));

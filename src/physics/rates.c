@@ -8,6 +8,7 @@ PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
   PetscFunctionBeginUser;
   PetscCall(PetscFree2(S->part, S->rate));
   PetscCall(PetscFree(S->L));
+  PetscCall(PetscFree(S->wall));
   PetscFunctionReturn(0);
 }
 
@@ -75,6 +76,58 @@ SPH_SUMS(ViscousMCK, 1, 1, 1)
 SPH_SUMS(InviscidMCHK, 0, 2, 1)
 SPH_SUMS(ViscousMCHK, 1, 2, 1)
 #undef SPH_SUMS
+
+typedef struct {
+  const SPHPart *part;
+  PetscReal     *sums; /* num, den per slot */
+  PetscReal      h, f[2];
+} WallCtx;
+
+static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  WallCtx       *c  = (WallCtx *)ctx;
+  const PetscInt fi = c->part[i].kind == SPH_KIND_FLUID, fj = c->part[j].kind == SPH_KIND_FLUID;
+  if (fi == fj) return;
+  if (fj) sph_iact_wall(c->h, c->f, &c->part[j], dx, dy, r2, &c->sums[2 * i], &c->sums[2 * i + 1]);
+  else sph_iact_wall(c->h, c->f, &c->part[i], -dx, -dy, r2, &c->sums[2 * j], &c->sums[2 * j + 1]);
+}
+
+static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachPair(cl, rc2, c, PairWall); }
+
+PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
+{
+  WallCtx    c;
+  PetscReal *rho;
+
+  PetscFunctionBeginUser;
+  if (S->Wcap < S->cap) {
+    PetscCall(PetscFree(S->wall));
+    S->Wcap = S->cap;
+    PetscCall(PetscMalloc1(3 * S->Wcap, &S->wall));
+  }
+  for (PetscInt s = 0; s < cl->n; s++)
+    if (S->part[s].kind == SPH_KIND_FLUID) S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
+  PetscCall(PetscArrayzero(S->wall, 2 * S->Wcap));
+  c.part = S->part;
+  c.sums = S->wall;
+  c.h    = par->h;
+  c.f[0] = f[0];
+  c.f[1] = f[1];
+  SumsWall(cl, 4.0 * par->h * par->h, &c);
+  rho = S->wall + 2 * S->Wcap;
+  for (PetscInt q = 0; q < cl->nowned; q++) {
+    const PetscInt s = cl->slot[q];
+    rho[s] = S->part[s].kind == SPH_KIND_FLUID ? S->part[s].rho : sph_eos_density(sph_wall_pressure(S->wall[2 * s], S->wall[2 * s + 1]), par->rho0, par->B, par->gamma);
+  }
+  PetscFunctionReturn(0);
+}
+
+void SPHWallApply(SPHSlots *S, const CellList *cl)
+{
+  const PetscReal *rho = S->wall + 2 * S->Wcap;
+  for (PetscInt s = 0; s < cl->n; s++)
+    if (S->part[s].kind != SPH_KIND_FLUID) S->part[s].rho = rho[s];
+}
 
 typedef struct {
   const SPHPart *part;

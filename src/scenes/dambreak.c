@@ -86,5 +86,6 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
   scene->monitor    = DamBreakMonitor;
   scene->destroy    = DamBreakDestroy;
   TankSetExtent(&c->tank, par, scene);
+  PetscCall(SceneAddBody(comm, scene, "endwall", PETSC_FALSE, &c->tank.endwall_body)); /* the wall the surge hits */
   PetscFunctionReturn(0);
 }

@@ -10,8 +10,9 @@ static PetscReal RoundToLattice(PetscReal L, PetscReal dx) { return PetscMax(1.0
 PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, const SPHParams *par, TankGeometry *tank, PetscReal default_length, PetscReal default_height)
 {
   PetscFunctionBeginUser;
-  tank->length = default_length;
-  tank->height = default_height;
+  tank->length       = default_length;
+  tank->height       = default_height;
+  tank->endwall_body = SPH_NO_BODY;
   PetscOptionsBegin(comm, NULL, "Tank", "sphwave");
   PetscCall(PetscOptionsReal("-tank_length", "Interior length of the tank (m)", "", tank->length, &tank->length, NULL));
   PetscCall(PetscOptionsReal("-tank_height", "Height of the tank walls (m)", "", tank->height, &tank->height, NULL));
@@ -80,7 +81,7 @@ PetscErrorCode TankLayWalls(const TankGeometry *tank, const SPHParams *par, Pets
       const PetscReal x = (i + 0.5) * dx, y = (j + 0.5) * dx;
       if (i >= 0 && i < nx && j >= 0) continue;
       const PetscReal top = surface ? surface(ctx, x) : -PETSC_MAX_REAL;
-      PetscCall(sink->emit(sink, x, y, SPH_KIND_BOUNDARY, SPH_NO_BODY, HydrostaticDensity(par, top - y)));
+      PetscCall(sink->emit(sink, x, y, SPH_KIND_BOUNDARY, i >= nx && j >= 0 ? tank->endwall_body : SPH_NO_BODY, HydrostaticDensity(par, top - y)));
     }
   PetscFunctionReturn(0);
 }
