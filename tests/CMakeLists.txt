@@ -93,6 +93,31 @@ endforeach()
 add_test(NAME dambreak_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_a40 ${RUNDIR}/dambreak_a80
          --reference ${CMAKE_CURRENT_SOURCE_DIR}/data/martin_moyce_1952_n2_a2.25in.csv)
 set_tests_properties(dambreak_check PROPERTIES LABELS validation FIXTURES_REQUIRED "db40;db80" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+# Wall pressure in the dam break of Lobovsky et al. (2014) (column 0.6 x 0.3 m, tank 1.61 m, H/dx 30, the shipped
+# dambreak.opts scheme): every sensor on the end wall (3, 15, 30, 80 mm) feels the impact when the front has
+# reached the wall and run up to it, its record changes by less than 0.1 rho0 g H from one 0.5 ms sample to the
+# next after the impact (measured 0.03-0.06), and over the last 0.5 s the wall pressure is rho0 g (level - y) of
+# the gauge at the wall within 5 % (measured within 1.5 %). Peaks and the end-wall force against the integral of
+# the wall probes are reported. About 40 s of one 2-rank job.
+add_test(NAME dambreak_wall_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts
+         -dambreak_width 0.6 -dambreak_height 0.3 -tank_length 1.61 -tank_height 0.6 -sph_dx 0.01 -sph_tfinal 3.0
+         -probe_xy 1.61,0.003,1.61,0.015,1.61,0.03,1.61,0.08,1.61,0,1.61,0.04,1.61,0.08,1.61,0.12,1.61,0.16,1.61,0.20,1.61,0.24,1.61,0.28,1.61,0.32,1.61,0.36,1.61,0.40,1.61,0.44,1.61,0.48,1.61,0.52,1.61,0.56,1.61,0.60
+         -gauge_x 1.58 -measure_interval 0.0005 -output_interval 0 -output_diag_interval 0.001 -output_dir ${RUNDIR}/dambreak_wall -quiet)
+add_test(NAME dambreak_wall_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_impact.py ${RUNDIR}/dambreak_wall --sensors 0.003,0.015,0.03,0.08)
+set_tests_properties(dambreak_wall_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP dbwall TIMEOUT 1200 COST 90)
+set_tests_properties(dambreak_wall_check PROPERTIES LABELS validation FIXTURES_REQUIRED dbwall TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+# The seed's own scheme (input/seed_scheme.opts after the scene's file) keeps the same test.
+foreach(res 40 80)
+  add_test(NAME dambreak_seed_a${res}_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+           ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts
+           -options_file ${PROJECT_SOURCE_DIR}/input/seed_scheme.opts
+           -sph_dx ${DX_a${res}} -sph_tfinal 0.15 -output_interval 0.05 -output_dir ${RUNDIR}/dambreak_seed_a${res} -quiet)
+  set_tests_properties(dambreak_seed_a${res}_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP "dbs${res}" TIMEOUT 1200 COST ${res})
+endforeach()
+add_test(NAME dambreak_seed_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_seed_a40 ${RUNDIR}/dambreak_seed_a80
+         --reference ${CMAKE_CURRENT_SOURCE_DIR}/data/martin_moyce_1952_n2_a2.25in.csv)
+set_tests_properties(dambreak_seed_check PROPERTIES LABELS validation FIXTURES_REQUIRED "dbs40;dbs80" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # ---- the wave tank (scene flume) ----
 # Still water with a 1:2 beach, a rectangle on the bed and a submerged triangle: hydrostatic forces, no leaks.
@@ -154,10 +179,11 @@ set_tests_properties(piston_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTUR
 set_tests_properties(piston_check PROPERTIES LABELS validation FIXTURES_REQUIRED pist TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # ---- stress: the checks every step makes, on cases built to fail, and on a healthy run that loses splash ----
-# The dam break at -sph_cfl 1 (accepted, but beyond the scheme's stable range): the density check stops it at
-# step 39; with that check relaxed, the leak check stops it at step 98 (a particle through the bed). Each must
-# exit non-zero with the cause, a last snapshot and the failure in summary.json.
-set(STRESS_DB -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -sph_dx 0.003 -sph_cfl 1.0 -sph_tfinal 0.1 -quiet)
+# The dam break with the seed's scheme at -sph_cfl 1 (accepted, but beyond the scheme's stable range): the density
+# check stops it; with that check relaxed, the leak check stops it (a particle through the bed). Each must exit
+# non-zero with the cause, a last snapshot and the failure in summary.json.
+set(STRESS_DB -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -options_file ${PROJECT_SOURCE_DIR}/input/seed_scheme.opts
+    -sph_dx 0.003 -sph_cfl 1.0 -sph_tfinal 0.1 -quiet)
 add_test(NAME stress_density COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_failure.py
          ${RUNDIR}/stress_density --expect "weakly compressible" -- ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${STRESS_DB}
          -output_dir ${RUNDIR}/stress_density)

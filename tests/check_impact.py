@@ -2,7 +2,8 @@
 """Dam-break wall pressure, checked with physics stated without experimental data (the set-up of Lobovsky et al.
 2014: a column H high against the upstream wall, pressure probes on the downstream wall):
   1. arrival: each sensor's impact (its pressure first above --onset rho0 g H) comes when the front reaches the
-     wall (front.csv), within --arrival of the front's own arrival time;
+     wall (front.csv) and has run up to the sensor at the front's speed, t_front + y / u_front, within --arrival
+     of the front's own arrival time;
   2. noise: over --window seconds from --noise-from s after the arrival, the record's change from one sample to
      the next (RMS / sqrt 2: for white noise its standard deviation; a smooth load has almost none) stays below
      --noise rho0 g H, so an engineer can read a load from it (sample the probes every 0.5 ms, as the laboratory);
@@ -47,6 +48,9 @@ reach = np.nonzero(front['x_front'] >= L - 0.5 * dx)[0]
 if not reach.size:
     sys.exit('check_impact.py: the front never reached the end wall')
 t_front = front['t'][reach[0]]
+# the front's speed over the 20 ms before it reaches the wall: the run-up climbs the wall about as fast
+late = (front['t'] >= t_front - 0.02) & (front['t'] <= t_front)
+u_front = np.polyfit(front['t'][late], front['x_front'][late], 1)[0] if late.sum() >= 2 else np.inf
 wall = {}
 for name in p:
     m = re.match(r'p_Pa_at_x_(.+)_y_(.+)_m', name)
@@ -63,7 +67,7 @@ def verdict(ok):
     return 'ok' if ok else 'FAIL'
 
 
-print(f"front reaches the wall (x = {L:g} m) at t = {t_front:.4f} s; rho0 g H = {pgh:.1f} Pa; {s['fluid_particles']} fluid "
+print(f"front reaches the wall (x = {L:g} m) at t = {t_front:.4f} s at {u_front:.2f} m/s; rho0 g H = {pgh:.1f} Pa; {s['fluid_particles']} fluid "
       f"particles, {s['ranks']} ranks, {s['wall_seconds']:.0f} s wall")
 for y in sensors:
     key = min(wall, key=lambda k: abs(k - y))
@@ -75,8 +79,9 @@ for y in sensors:
         print(f"y = {y:.3f} m: never wet: {verdict(False)}")
         continue
     ta = t[on[0]]
+    te = t_front + y / u_front
     ipk = int(np.argmax(rec))
-    line = f"y = {y:.3f} m: impact at {ta:.4f} s ({100 * (ta - t_front) / t_front:+.1f} % of the front's) {verdict(abs(ta - t_front) <= a.arrival * t_front)}"
+    line = f"y = {y:.3f} m: impact at {ta:.4f} s, expected {te:.4f} s ({100 * (ta - te) / t_front:+.1f} % of the front's arrival) {verdict(abs(ta - te) <= a.arrival * t_front)}"
     line += f"; peak {rec[ipk] / pgh:.2f} rho0 g H ({rec[ipk]:.0f} Pa) at {t[ipk]:.4f} s"
     w = (t >= ta + a.noise_from) & (t <= ta + a.noise_from + a.window)
     noise = np.sqrt(0.5 * np.mean(np.diff(rec[w]) ** 2)) / pgh if w.sum() > 10 else np.nan

@@ -23,7 +23,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_kgc", kgc, SPH_PARAM_BOOL, "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme"),
   ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1)"),
   ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
-  ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01"),
+  ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01, single particles reach 0.1 in an impact on a wall, a run at too large a time step passes 0.5"),
   ENTRY("-sph_boundary_extrapolate", boundary_extrapolate, SPH_PARAM_BOOL, "Boundary particles take the pressure of the fluid around them, extrapolated along the body force (Adami et al. 2012), instead of evolving their density by continuity (the seed's dynamic boundaries, which keep the compression of an impact and hold the fluid a spacing or more off the wall afterwards)"),
   ENTRY("-sph_cfl", cfl, SPH_PARAM_REAL, "Time-step factor on Monaghan's force and acoustic criteria (1)"),
   ENTRY("-sph_tfinal", tfinal, SPH_PARAM_REAL, "End time (s)"),
@@ -56,7 +56,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->boundary_extrapolate = PETSC_FALSE;
   par->kgc             = PETSC_FALSE;
   par->cfl             = 0.3;
-  par->max_density_dev = 0.1;
+  par->max_density_dev = 0.2; /* an impact's peaks reach 0.1 (dam break on a wall, H/dx 60); a blow-up passes 0.5 */
   par->tfinal          = 1.0;
   par->max_steps       = -1;
   par->output_interval = 0.0;
