@@ -109,12 +109,38 @@ static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
    boundaries from pulling fluid in by tension (beyond the seed; off by default). */
 static inline PetscReal BoundaryDensity(const SPHParams *par, PetscReal rho) { return par->boundary_clamp && rho < par->rho0 ? par->rho0 : rho; }
 
-/* Predictor, eq. 8: keeps the stage-n values, then every stage-n+1/2 value from stage-n rates (x moves with v^n). */
+/* Eqs. 8 and 9 share one formula, q^{n+1/2} = q^n + dt/2 rate (gamma = 0), from the rates of the last evaluation:
+   stage-n rates in the predictor, stage-n+1/2 rates in the corrector. Positions move with the velocity of the same
+   stage: v^n in the predictor, v^{n+1/2} in the corrector. Fixed boundaries keep x and v. */
+static PetscErrorCode HalfStep(Sim *sim, PetscReal dt, PetscBool corrector)
+{
+  ParticleView    P;
+  const SPHRate  *rate = sim->slots.rate;
+  const PetscInt *slot = sim->cl.slot;
+
+  PetscFunctionBeginUser;
+  PetscCall(SimGetParticles(sim, &P));
+  for (PetscInt p = 0; p < P.n; p++) {
+    const SPHRate *r = &rate[slot[p]];
+    P.rho[p] = sph_pc_half(sim->rho0[p], r->drho, 0.0, dt);
+    if (P.kind[p] != SPH_KIND_FLUID) {
+      P.rho[p] = BoundaryDensity(&sim->par, P.rho[p]);
+      continue;
+    }
+    const PetscReal vx = sph_pc_half(sim->v0[2 * p], r->ax, 0.0, dt), vy = sph_pc_half(sim->v0[2 * p + 1], r->ay, 0.0, dt);
+    P.x[2 * p]     = sph_pc_half(sim->x0[2 * p], corrector ? vx : sim->v0[2 * p], 0.0, dt);
+    P.x[2 * p + 1] = sph_pc_half(sim->x0[2 * p + 1], corrector ? vy : sim->v0[2 * p + 1], 0.0, dt);
+    P.v[2 * p]     = vx;
+    P.v[2 * p + 1] = vy;
+  }
+  PetscCall(SimRestoreParticles(sim, &P));
+  PetscFunctionReturn(0);
+}
+
+/* Predictor, eq. 8: keeps the stage-n values, then the stage-n+1/2 values from the stage-n rates. */
 static PetscErrorCode PhasePredict(Sim *sim, PetscReal dt)
 {
-  ParticleView   P;
-  const SPHRate *rate = sim->slots.rate;
-  const PetscInt *slot = sim->cl.slot;
+  ParticleView P;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.integrate, 0, 0, 0, 0));
@@ -127,47 +153,18 @@ static PetscErrorCode PhasePredict(Sim *sim, PetscReal dt)
   PetscCall(PetscArraycpy(sim->x0, P.x, 2 * P.n));
   PetscCall(PetscArraycpy(sim->v0, P.v, 2 * P.n));
   PetscCall(PetscArraycpy(sim->rho0, P.rho, P.n));
-  for (PetscInt p = 0; p < P.n; p++) {
-    const SPHRate *r = &rate[slot[p]];
-    P.rho[p] = sph_pc_half(sim->rho0[p], r->drho, 0.0, dt);
-    if (P.kind[p] != SPH_KIND_FLUID) {
-      P.rho[p] = BoundaryDensity(&sim->par, P.rho[p]);
-      continue;
-    }
-    P.x[2 * p]     = sph_pc_half(sim->x0[2 * p], sim->v0[2 * p], 0.0, dt);
-    P.x[2 * p + 1] = sph_pc_half(sim->x0[2 * p + 1], sim->v0[2 * p + 1], 0.0, dt);
-    P.v[2 * p]     = sph_pc_half(sim->v0[2 * p], r->ax, 0.0, dt);
-    P.v[2 * p + 1] = sph_pc_half(sim->v0[2 * p + 1], r->ay, 0.0, dt);
-  }
   PetscCall(SimRestoreParticles(sim, &P));
+  PetscCall(HalfStep(sim, dt, PETSC_FALSE));
   PetscCall(PetscLogEventEnd(SimLogEvents.integrate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
-/* Corrector, eq. 9 with gamma = 0: q^{n+1/2} = q^n + dt/2 rate^{n+1/2}; x moves with v^{n+1/2}; fixed boundaries
-   keep x and v. */
+/* Corrector, eq. 9: the stage-n+1/2 values again, from the stage-n+1/2 rates. */
 static PetscErrorCode PhaseCorrect(Sim *sim, PetscReal dt)
 {
-  ParticleView    P;
-  const SPHRate  *rate = sim->slots.rate;
-  const PetscInt *slot = sim->cl.slot;
-
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.integrate, 0, 0, 0, 0));
-  PetscCall(SimGetParticles(sim, &P));
-  for (PetscInt p = 0; p < P.n; p++) {
-    const SPHRate *r = &rate[slot[p]];
-    P.rho[p] = sph_pc_half(sim->rho0[p], r->drho, 0.0, dt);
-    if (P.kind[p] != SPH_KIND_FLUID) {
-      P.rho[p] = BoundaryDensity(&sim->par, P.rho[p]);
-      continue;
-    }
-    P.v[2 * p]     = sph_pc_half(sim->v0[2 * p], r->ax, 0.0, dt);
-    P.v[2 * p + 1] = sph_pc_half(sim->v0[2 * p + 1], r->ay, 0.0, dt);
-    P.x[2 * p]     = sph_pc_half(sim->x0[2 * p], P.v[2 * p], 0.0, dt);
-    P.x[2 * p + 1] = sph_pc_half(sim->x0[2 * p + 1], P.v[2 * p + 1], 0.0, dt);
-  }
-  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCall(HalfStep(sim, dt, PETSC_TRUE));
   PetscCall(PetscLogEventEnd(SimLogEvents.integrate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
