@@ -3,26 +3,36 @@
 #include <stdint.h>
 #include "sph_parallel.h"
 
+/* Counts, mass and id checksums of the particles at the local indices idx[0..n) (idx NULL: all of them), summed over
+   the ranks (collective; P must be restored by the caller afterwards). */
+static PetscErrorCode Tally(const ParticleView *P, PetscInt n, const PetscInt *idx, ParticleInvariants *inv)
+{
+  PetscInt64 li[4] = {0, 0, 0, 0}, gi[4];
+  PetscReal  lm = 0, gm;
+
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < n; k++) {
+    const PetscInt p  = idx ? idx[k] : k;
+    const uint64_t id = (uint64_t)P->gid[p];
+    li[P->kind[p] == SPH_KIND_FLUID ? 0 : 1]++;
+    li[2] += P->gid[p];
+    li[3] = (PetscInt64)((uint64_t)li[3] + id * id);
+    lm += P->m[p];
+  }
+  PetscCallMPI(MPI_Allreduce(li, gi, 4, MPIU_INT64, MPI_SUM, P->comm));
+  PetscCallMPI(MPI_Allreduce(&lm, &gm, 1, MPIU_REAL, MPI_SUM, P->comm));
+  inv->nfluid = (PetscInt)gi[0]; inv->nbound = (PetscInt)gi[1]; inv->idsum = gi[2]; inv->idsq = gi[3]; inv->mass = gm;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ParticleInvariantsCompute(DM sw, ParticleInvariants *inv)
 {
   ParticleView P;
-  PetscInt64   li[4] = {0, 0, 0, 0}, gi[4];
-  PetscReal    lm = 0, gm;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetView(sw, &P));
-  for (PetscInt p = 0; p < P.n; p++) {
-    const uint64_t id = (uint64_t)P.gid[p];
-    if (P.kind[p] == SPH_KIND_FLUID) li[0]++;
-    else li[1]++;
-    li[2] += P.gid[p];
-    li[3] = (PetscInt64)((uint64_t)li[3] + id * id);
-    lm += P.m[p];
-  }
+  PetscCall(Tally(&P, P.n, NULL, inv));
   PetscCall(ParticlesRestoreView(sw, &P));
-  PetscCallMPI(MPI_Allreduce(li, gi, 4, MPIU_INT64, MPI_SUM, P.comm));
-  PetscCallMPI(MPI_Allreduce(&lm, &gm, 1, MPIU_REAL, MPI_SUM, P.comm));
-  inv->nfluid = (PetscInt)gi[0]; inv->nbound = (PetscInt)gi[1]; inv->idsum = gi[2]; inv->idsq = gi[3]; inv->mass = gm;
   PetscFunctionReturn(0);
 }
 
@@ -60,31 +70,21 @@ PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h,
 
 PetscErrorCode MigratorRemove(Migrator *mg, DM sw, PetscInt n, const PetscInt *idx, PetscInt *removed)
 {
-  ParticleView P;
-  PetscInt64   li[4] = {0, 0, 0, 0}, gi[4];
-  PetscReal    lm = 0, gm;
+  ParticleView       P;
+  ParticleInvariants gone;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetView(sw, &P));
-  for (PetscInt k = 0; k < n; k++) {
-    const PetscInt p  = idx[k];
-    const uint64_t id = (uint64_t)P.gid[p];
-    li[P.kind[p] == SPH_KIND_FLUID ? 0 : 1]++;
-    li[2] += P.gid[p];
-    li[3] = (PetscInt64)((uint64_t)li[3] + id * id);
-    lm += P.m[p];
-  }
+  PetscCall(Tally(&P, n, idx, &gone));
   PetscCall(ParticlesRestoreView(sw, &P));
   for (PetscInt k = n - 1; k >= 0; k--) PetscCall(DMSwarmRemovePointAtIndex(sw, idx[k])); /* the last point fills the gap */
-  PetscCallMPI(MPI_Allreduce(li, gi, 4, MPIU_INT64, MPI_SUM, P.comm));
-  PetscCallMPI(MPI_Allreduce(&lm, &gm, 1, MPIU_REAL, MPI_SUM, P.comm));
-  mg->inv.nfluid -= (PetscInt)gi[0];
-  mg->inv.nbound -= (PetscInt)gi[1];
-  mg->inv.idsum -= gi[2];
-  mg->inv.idsq = (PetscInt64)((uint64_t)mg->inv.idsq - (uint64_t)gi[3]);
-  mg->inv.mass -= gm;
-  mg->force = gi[0] + gi[1] > 0 ? PETSC_TRUE : mg->force; /* the reference positions no longer match the indices */
-  *removed  = (PetscInt)(gi[0] + gi[1]);
+  mg->inv.nfluid -= gone.nfluid;
+  mg->inv.nbound -= gone.nbound;
+  mg->inv.idsum -= gone.idsum;
+  mg->inv.idsq = (PetscInt64)((uint64_t)mg->inv.idsq - (uint64_t)gone.idsq);
+  mg->inv.mass -= gone.mass;
+  *removed = gone.nfluid + gone.nbound;
+  if (*removed) mg->force = PETSC_TRUE; /* the reference positions no longer match the indices */
   PetscFunctionReturn(0);
 }
 
