@@ -23,12 +23,14 @@ the wave scenes' settings (-sph_alpha 0.01 -sph_delta 0.1, walls by continuity) 
    margin of 1.6-2 (see the constants below). They are for dx 0.01:
    the spurious speed grows with resolution (2.9 % at dx 0.02, 5.7 % at dx 0.005, where the drift is 1.2e-3 and
    20 000 steps take 400 s of wall on 2 busy cores, too long for the full form's budget).
-2. Violent cases: a tall dam break (column 0.1 m wide and 0.4 m high in a tank 0.4 m long and 0.5 m high, open
+2. Violent cases, one row each per set in dambreak.csv: a tall dam break (column 0.1 m wide and 0.4 m high in a tank 0.4 m long and 0.5 m high, open
    at the top, dx 0.005) hitting the far wall, run to 1 s (--quick: 0.5 s). Bounded: it must end normally (exit 0,
    no "failure", leaked 0) at the set's -sph_max_density_dev (0.2; the seed's file: 0.3). A run that fails it is run
    again with -sph_max_density_dev RERUN_DENSITY_DEV to show whether it then completes (reported, not bounded).
-   The issue's high drop of a column and near-resonant sloshing need scenes the solver does not have yet: the
-   script says they are pending and runs nothing for them.
+   And a high drop: a column 0.1 x 0.1 m whose base starts 0.3 m above the bed (-dambreak_drop; laid at rest
+   density, as a falling column carries no pressure; c0 from the fall's height), in the same open tank, to the same
+   time, with the same bound. Near-resonant sloshing needs the sloshing scene (issue 14): the script says it is
+   pending and runs nothing for it.
 3. CFL sweep of the dam break (input/dambreak.opts, -sph_dx 0.003, to the file's 0.2 s), -sph_cfl 0.1 to 1.0
    (--quick: 0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0; full: steps of 0.05): completed or the failure's step, time and
    cause, max |v| and max |rho/rho0 - 1| over the diagnostics rows (every 1 ms, and the state that failed),
@@ -224,50 +226,62 @@ if still_rows:
 
 # ---------------------------------------------------------------- 2. violent cases
 t_db = 0.5 if a.quick else 1.0
-print(f'\n== 2. Tall dam break: column 0.1 x 0.4 m, tank 0.4 x 0.5 m (open), dx 0.005 m, to t = {t_db:g} s ==', flush=True)
-db_args = ['-scene', 'dambreak', '-dambreak_width', '0.1', '-dambreak_height', '0.4', '-tank_length', '0.4',
-           '-tank_height', '0.5', '-sph_dx', '0.005', '-sph_tfinal', f'{t_db:g}', '-output_interval', '0',
-           '-output_diag_interval', '0.002']
 db_rows = []
-for name in sets:
-    for limit in (None, RERUN_DENSITY_DEV):  # None: the set's own limit
-        extra = [] if limit is None else ['-sph_max_density_dev', f'{limit:g}']
-        r = run(f'dambreak_tall_{name}_t{t_db:g}' + ('' if limit is None else f'_dev{limit:g}'), db_args + OPTION_SETS[name] + extra)
-        limit = r['summary'].get('parameters', {}).get('max_density_dev', limit) if limit is None else limit
-        f = r['failure']
-        vmax, tv = peak(r, 'max_speed_m_s')
-        dmax, td = peak(r, 'max_density_dev')
-        d = r['diag']
-        t_imp = float('nan')
-        fp = os.path.join(r['outdir'], 'front.csv')
-        if os.path.exists(fp):  # first time the front is within a spacing of the far wall
-            fr = sphout.read_csv(fp)
-            hit = np.nonzero(fr['x_front'] >= 0.4 - 0.005)[0]
-            t_imp = float(fr['t'][hit[0]]) if len(hit) else float('nan')
-        row = dict(set=name, options=' '.join(OPTION_SETS[name]), max_density_dev_limit=limit, t_final_s=t_db,
-                   completed=int(f is None and r['rc'] == 0), failure_step=f['step'] if f else '',
-                   failure_t_s=f['t'] if f else '', failure_cause=(f['cause'] if f else '').replace(',', ';'),
-                   t_end_s=float(d['t_s'][-1]) if d is not None else float('nan'), steps=int(r['summary'].get('steps', -1)),
-                   t_impact_s=t_imp, max_speed_m_s=vmax, t_max_speed_s=tv, max_density_dev=dmax, t_max_density_dev_s=td,
-                   removed=int(d['removed_particles'][-1]) if d is not None else -1,
-                   leaked=int(np.max(d['leaked_particles'])) if d is not None else -1,
-                   fluid=int(r['summary'].get('fluid_particles', -1)), ranks=a.np, wall_s=r['wall'])
-        db_rows.append(row)
-        print(f'{name}, -sph_max_density_dev {limit:g}: {cmdline(r)}', flush=True)
-        w = f'{r["wall"]:.1f} s wall'
-        print(f'   {fail_text(f)}; far wall hit at t = {t_imp:.3f} s; max |v| {vmax:.3g} m/s (t = {tv:.3f} s), '
-              f'max |rho/rho0-1| {dmax:.3g} (t = {td:.3f} s), removed {row["removed"]}, leaked {row["leaked"]}, '
-              f'{row["steps"]} steps; {w}', flush=True)
-        if limit != RERUN_DENSITY_DEV:
-            check(f'dambreak_tall/{name} ends normally to {t_db:g} s', row['completed'] and row['leaked'] == 0,
-                  f'{fail_text(f)}, leaked {row["leaked"]}; {w}')
-        if f is None or 'density' not in f['cause'] or limit == RERUN_DENSITY_DEV:
-            break  # rerun only after a density failure at the default limit
-        print(f'   a density failure: run again with -sph_max_density_dev {RERUN_DENSITY_DEV:g} to see whether it completes', flush=True)
+
+
+def violent(case, base_args, wall_x, t_end):
+    """Runs one violent case for every option set (again at RERUN_DENSITY_DEV after a density failure) and bounds
+    that it ends normally with nothing leaked at the set's own density limit."""
+    for name in sets:
+        for limit in (None, RERUN_DENSITY_DEV):  # None: the set's own limit
+            extra = [] if limit is None else ['-sph_max_density_dev', f'{limit:g}']
+            r = run(f'{case}_{name}_t{t_end:g}' + ('' if limit is None else f'_dev{limit:g}'), base_args + OPTION_SETS[name] + extra)
+            limit = r['summary'].get('parameters', {}).get('max_density_dev', limit) if limit is None else limit
+            f = r['failure']
+            vmax, tv = peak(r, 'max_speed_m_s')
+            dmax, td = peak(r, 'max_density_dev')
+            d = r['diag']
+            t_imp = float('nan')
+            fp = os.path.join(r['outdir'], 'front.csv')
+            if wall_x is not None and os.path.exists(fp):  # first time the front is within a spacing of the far wall
+                fr = sphout.read_csv(fp)
+                hit = np.nonzero(fr['x_front'] >= wall_x - 0.005)[0]
+                t_imp = float(fr['t'][hit[0]]) if len(hit) else float('nan')
+            row = dict(case=case, set=name, options=' '.join(OPTION_SETS[name]), max_density_dev_limit=limit, t_final_s=t_end,
+                       completed=int(f is None and r['rc'] == 0), failure_step=f['step'] if f else '',
+                       failure_t_s=f['t'] if f else '', failure_cause=(f['cause'] if f else '').replace(',', ';'),
+                       t_end_s=float(d['t_s'][-1]) if d is not None else float('nan'), steps=int(r['summary'].get('steps', -1)),
+                       t_impact_s=t_imp, max_speed_m_s=vmax, t_max_speed_s=tv, max_density_dev=dmax, t_max_density_dev_s=td,
+                       removed=int(d['removed_particles'][-1]) if d is not None else -1,
+                       leaked=int(np.max(d['leaked_particles'])) if d is not None else -1,
+                       fluid=int(r['summary'].get('fluid_particles', -1)), ranks=a.np, wall_s=r['wall'])
+            db_rows.append(row)
+            print(f'{name}, -sph_max_density_dev {limit:g}: {cmdline(r)}', flush=True)
+            w = f'{r["wall"]:.1f} s wall'
+            hit = f'far wall hit at t = {t_imp:.3f} s; ' if wall_x is not None else ''
+            print(f'   {fail_text(f)}; {hit}max |v| {vmax:.3g} m/s (t = {tv:.3f} s), '
+                  f'max |rho/rho0-1| {dmax:.3g} (t = {td:.3f} s), removed {row["removed"]}, leaked {row["leaked"]}, '
+                  f'{row["steps"]} steps; {w}', flush=True)
+            if limit != RERUN_DENSITY_DEV:
+                check(f'{case}/{name} ends normally to {t_end:g} s', row['completed'] and row['leaked'] == 0,
+                      f'{fail_text(f)}, leaked {row["leaked"]}; {w}')
+            if f is None or 'density' not in f['cause'] or limit == RERUN_DENSITY_DEV:
+                break  # rerun only after a density failure at the default limit
+            print(f'   a density failure: run again with -sph_max_density_dev {RERUN_DENSITY_DEV:g} to see whether it completes', flush=True)
+
+
+print(f'\n== 2a. Tall dam break: column 0.1 x 0.4 m, tank 0.4 x 0.5 m (open), dx 0.005 m, to t = {t_db:g} s ==', flush=True)
+violent('dambreak_tall', ['-scene', 'dambreak', '-dambreak_width', '0.1', '-dambreak_height', '0.4', '-tank_length', '0.4',
+                          '-tank_height', '0.5', '-sph_dx', '0.005', '-sph_tfinal', f'{t_db:g}', '-output_interval', '0',
+                          '-output_diag_interval', '0.002'], 0.4, t_db)
+print(f'\n== 2b. High drop: column 0.1 x 0.1 m, its base 0.3 m above the bed (impact at 0.25 s, 2.4 m/s), tank 0.4 x 0.5 m '
+      f'(open), dx 0.005 m, to t = {t_db:g} s ==', flush=True)
+violent('drop_column', ['-scene', 'dambreak', '-dambreak_width', '0.1', '-dambreak_height', '0.1', '-dambreak_drop', '0.3',
+                        '-tank_length', '0.4', '-tank_height', '0.5', '-sph_dx', '0.005', '-sph_tfinal', f'{t_db:g}',
+                        '-output_interval', '0', '-output_diag_interval', '0.002'], None, t_db)
 if db_rows:
     sphout.write_rows(os.path.join(a.out, 'dambreak.csv'), db_rows)
-print('high drop of a column: pending on a dropping-column scene (a later issue); not run', flush=True)
-print('near-resonant sloshing: pending on a sloshing-tank scene (a later issue); not run', flush=True)
+print('near-resonant sloshing: pending on a sloshing-tank scene (issue 14); not run', flush=True)
 
 # ---------------------------------------------------------------- 3. CFL sweep of the dam break
 cfls = [0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0] if a.quick else [round(0.1 + 0.05 * k, 2) for k in range(19)]

@@ -1,17 +1,18 @@
 /* Dam break of Martin & Moyce (1952): a column a wide and n^2 a high (n^2 = 2 by default) against the back wall,
-   collapsing along a dry bed. Writes the surge front as front.csv: t, x_front, T = t sqrt(2g/a), Z = x_front/a. */
+   collapsing along a dry bed; -dambreak_drop lifts it off the bed, so it falls first (a high drop of a column).
+   Writes the surge front as front.csv: t, x_front, T = t sqrt(2g/a), Z = x_front/a. */
 #include "sph_scene.h"
 
 typedef struct {
   TankGeometry tank;
-  PetscReal    a, height;
+  PetscReal    a, height, drop;
   FILE        *front;
 } DamBreakCtx;
 
 static PetscReal DamBreakSurface(void *ctx, PetscReal x)
 {
   const DamBreakCtx *c = (const DamBreakCtx *)ctx;
-  return x <= c->a ? c->height : -PETSC_MAX_REAL;
+  return x <= c->a && c->drop == 0 ? c->height : -PETSC_MAX_REAL;
 }
 
 static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSink *sink)
@@ -19,7 +20,8 @@ static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSi
   DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
 
   PetscFunctionBeginUser;
-  PetscCall(TankLayFluidBlock(par, 0.0, c->a, c->height, sink));
+  /* a column in free fall carries no pressure: a lifted one starts at rest density */
+  PetscCall(TankLayFluidBlock(par, 0.0, c->a, c->drop, c->drop + c->height, c->drop == 0 ? PETSC_TRUE : PETSC_FALSE, sink));
   PetscCall(TankLayWalls(&c->tank, par, DamBreakSurface, c, sink));
   PetscFunctionReturn(0);
 }
@@ -65,22 +67,25 @@ static PetscErrorCode DamBreakDestroy(Scene *scene)
 PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *scene)
 {
   DamBreakCtx *c;
-  PetscReal    a = 0.05715, height = -1; /* Martin & Moyce's a = 2.25 in */
+  PetscReal    a = 0.05715, height = -1, drop = 0; /* Martin & Moyce's a = 2.25 in */
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, NULL, "Dam break", "sphwave");
   PetscCall(PetscOptionsReal("-dambreak_width", "Column width a (m), rounded to a multiple of -sph_dx", "", a, &a, NULL));
   PetscCall(PetscOptionsReal("-dambreak_height", "Column height (m); default 2a", "", height, &height, NULL));
+  PetscCall(PetscOptionsReal("-dambreak_drop", "Height of the column's base above the bed (m), rounded to a multiple of -sph_dx; 0 (default) stands it on the bed", "", drop, &drop, NULL));
   PetscOptionsEnd();
+  PetscCheck(drop >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dambreak_drop %g must be >= 0 m", (double)drop);
   PetscCheck(a > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dambreak_width %g must be > 0 m", (double)a);
   if (height <= 0) height = 2.0 * a;
   PetscCall(PetscNew(&c));
-  PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 8.0 * a, 1.5 * height));
+  PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 8.0 * a, 1.5 * (height + drop)));
   c->a      = PetscMax(1.0, round(a / par->dx)) * par->dx;
   c->height = PetscMax(1.0, round(height / par->dx)) * par->dx;
-  PetscCheck(c->a < c->tank.length && c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "The column (-dambreak_width %g, -dambreak_height %g m) must fit in the tank (-tank_length %g, -tank_height %g m)", (double)c->a, (double)c->height, (double)c->tank.length, (double)c->tank.height);
+  c->drop   = round(drop / par->dx) * par->dx;
+  PetscCheck(c->a < c->tank.length && c->drop + c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "The column (-dambreak_width %g, -dambreak_height %g, -dambreak_drop %g m) must fit in the tank (-tank_length %g, -tank_height %g m)", (double)c->a, (double)c->height, (double)c->drop, (double)c->tank.length, (double)c->tank.height);
   scene->ctx        = c;
-  scene->H          = c->height;
+  scene->H          = c->drop + c->height; /* B from the largest speed, sqrt(2 g H), that the fall reaches */
   scene->lay        = DamBreakLay;
   scene->body_force = SceneBodyForceGravity;
   scene->monitor    = DamBreakMonitor;

@@ -218,7 +218,7 @@ static PetscBool FlumeLeaked(const Scene *scene, PetscReal t, PetscReal x, Petsc
   const PetscReal half = 0.5 * c->dx, Ht = c->tank.height;
 
   if (c->roof && y > Ht + half) return PETSC_TRUE;
-  if (y < Ht || c->roof) {
+  if (y < Ht - half || c->roof) { /* one that landed in a wall's top row came over it, not through */
     if (y < -half || x > c->tank.length + half || x < WavemakerFace(&c->wm, t, y) - half) return PETSC_TRUE;
   }
   for (PetscInt s = 0; s < c->nsolid; s++)

@@ -17,7 +17,7 @@ static PetscErrorCode StillLay(Scene *scene, const SPHParams *par, ParticleSink 
   StillCtx *c = (StillCtx *)scene->ctx;
 
   PetscFunctionBeginUser;
-  PetscCall(TankLayFluidBlock(par, 0.0, c->tank.length, c->depth, sink));
+  PetscCall(TankLayFluidBlock(par, 0.0, c->tank.length, 0.0, c->depth, PETSC_TRUE, sink));
   PetscCall(TankLayWalls(&c->tank, par, StillSurface, c, sink));
   PetscFunctionReturn(0);
 }

@@ -33,18 +33,20 @@ void TankSetExtent(const TankGeometry *tank, const SPHParams *par, Scene *scene)
   scene->lo[1]      = -wall - margin;
   scene->hi[0]      = L + wall + margin;
   scene->hi[1]      = Ht + 0.5 * Ht + margin; /* headroom for splashes above the walls */
-  /* a fluid particle beyond the first row of wall particles, below the top of the walls, went through a wall */
+  /* a fluid particle beyond the first row of wall particles, below the top row of the walls, went through a wall
+     (one that splashed onto the top of a wall and sits in its top row has not) */
   scene->tank_lo[0] = -0.5 * par->dx;
   scene->tank_lo[1] = -0.5 * par->dx;
   scene->tank_hi[0] = L + 0.5 * par->dx;
   scene->tank_hi[1] = Ht;
+  scene->leak_top   = Ht - 0.5 * par->dx;
   scene->leaked     = TankLeaked;
 }
 
 PetscBool TankLeaked(const Scene *scene, PetscReal t, PetscReal x, PetscReal y)
 {
   (void)t;
-  return y < scene->tank_hi[1] && !(x >= scene->tank_lo[0] && x <= scene->tank_hi[0] && y >= scene->tank_lo[1]) ? PETSC_TRUE : PETSC_FALSE;
+  return y < scene->leak_top && !(x >= scene->tank_lo[0] && x <= scene->tank_hi[0] && y >= scene->tank_lo[1]) ? PETSC_TRUE : PETSC_FALSE;
 }
 
 PetscReal HydrostaticDensity(const SPHParams *par, PetscReal depth)
@@ -53,17 +55,17 @@ PetscReal HydrostaticDensity(const SPHParams *par, PetscReal depth)
   return sph_eos_density(par->rho0 * par->g * depth, par->rho0, par->B, par->gamma);
 }
 
-PetscErrorCode TankLayFluidBlock(const SPHParams *par, PetscReal x0, PetscReal x1, PetscReal y1, ParticleSink *sink)
+PetscErrorCode TankLayFluidBlock(const SPHParams *par, PetscReal x0, PetscReal x1, PetscReal y0, PetscReal y1, PetscBool hydrostatic, ParticleSink *sink)
 {
   const PetscReal dx = par->dx;
-  const PetscInt  i0 = (PetscInt)round(x0 / dx), i1 = (PetscInt)round(x1 / dx), nj = (PetscInt)round(y1 / dx);
+  const PetscInt  i0 = (PetscInt)round(x0 / dx), i1 = (PetscInt)round(x1 / dx), j0 = (PetscInt)round(y0 / dx), nj = (PetscInt)round(y1 / dx);
   const PetscReal top = nj * dx;
 
   PetscFunctionBeginUser;
-  for (PetscInt j = 0; j < nj; j++)
+  for (PetscInt j = j0; j < nj; j++)
     for (PetscInt i = i0; i < i1; i++) {
       const PetscReal y = (j + 0.5) * dx;
-      PetscCall(sink->emit(sink, (i + 0.5) * dx, y, SPH_KIND_FLUID, SPH_NO_BODY, HydrostaticDensity(par, top - y)));
+      PetscCall(sink->emit(sink, (i + 0.5) * dx, y, SPH_KIND_FLUID, SPH_NO_BODY, hydrostatic ? HydrostaticDensity(par, top - y) : par->rho0));
     }
   PetscFunctionReturn(0);
 }
