@@ -57,12 +57,15 @@ PetscErrorCode HaloDestroy(Halo *halo);
 /* Sends copies of owned particles within radius of each neighbour's box; afterwards halo->ghost holds nghost. */
 PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *own);
 
-/* Owned and ghost particles sorted by cell (counting sort), so the pair loops read contiguous memory. Only where
-   each particle is: the values the sums read are gathered by the physics through src[]. */
+/* Owned and ghost particles sorted by cell (counting sort), so the pair loops read contiguous memory, fluid first
+   in each cell so that the loops never visit a pair of two boundary particles. Only where each particle is and
+   whether it is fluid: the values the sums read are gathered by the physics through src[]. */
 typedef struct {
   PetscInt   n, cap;
   PetscInt   gx, gy;              /* local cells, owned plus one ring */
   PetscInt  *start;               /* gx*gy + 1 offsets into the sorted slots */
+  PetscInt  *fend;                /* end of each cell's fluid slots: [start[c], fend[c]) fluid, then the others */
+  PetscInt  *bcursor;             /* scratch for the scatter of the others */
   PetscInt  *nown;                /* owned particles per cell */
   PetscInt  *cursor;              /* scratch for the scatter */
   PetscInt  *cell;                /* per input particle (scratch) */
@@ -74,8 +77,9 @@ typedef struct {
 
 PetscErrorCode CellListCreate(const Decomp *dec, CellList *cl);
 PetscErrorCode CellListDestroy(CellList *cl);
-/* Counting sort of n owned particles (x interleaved) and ng ghosts (xg interleaved) into cl. */
-PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, PetscInt ng, const PetscReal *xg);
+/* Counting sort of n owned particles (x interleaved, kinds kind) and ng ghosts (xg, kindg) into cl. NULL kinds:
+   every particle counts as fluid (no pair is skipped). */
+PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg);
 
 /* After HaloExchange and CellListBuild: nc values per slot (byslot[nc s + c]) of every owned particle sent to its
    ghosts on the neighbours, written into their ghost slots. For quantities computed from the sums (kernel

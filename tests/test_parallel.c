@@ -94,7 +94,7 @@ START_TEST(neighbours_match_brute_force)
     ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
     ck_assert(HaloExchange(&halo, &dec, &own) == 0);
   }
-  ck_assert(CellListBuild(&cl, &dec, n, x, halo.nghost, halo.ghost.x) == 0);
+  ck_assert(CellListBuild(&cl, &dec, n, x, NULL, halo.nghost, halo.ghost.x, NULL) == 0);
   {
     PetscInt  *count = calloc(cl.n, sizeof(PetscInt));
     PetscReal *idsum = calloc(cl.n, sizeof(PetscReal)), *idsq = calloc(cl.n, sizeof(PetscReal)), *id = malloc(sizeof(PetscReal) * (cl.n + 1));
@@ -166,7 +166,7 @@ START_TEST(rates_match_all_pairs)
   }
   ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
   ck_assert(HaloExchange(&halo, &dec, &own) == 0);
-  ck_assert(CellListBuild(&cl, &dec, n, x, halo.nghost, halo.ghost.x) == 0);
+  ck_assert(CellListBuild(&cl, &dec, n, x, kind, halo.nghost, halo.ghost.x, halo.ghost.kind) == 0);
   SPHPart *wall = malloc(sizeof(SPHPart) * N); /* the same set with boundary densities from the fluid around them */
   for (PetscInt i = 0; i < N; i++) {
     PetscReal num = 0, den = 0;

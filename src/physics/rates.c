@@ -83,16 +83,14 @@ typedef struct {
   PetscReal      h, f[2];
 } WallCtx;
 
+/* i a boundary particle, j fluid */
 static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
 {
-  WallCtx       *c  = (WallCtx *)ctx;
-  const PetscInt fi = c->part[i].kind == SPH_KIND_FLUID, fj = c->part[j].kind == SPH_KIND_FLUID;
-  if (fi == fj) return;
-  if (fj) sph_iact_wall(c->h, c->f, &c->part[j], dx, dy, r2, &c->sums[2 * i], &c->sums[2 * i + 1]);
-  else sph_iact_wall(c->h, c->f, &c->part[i], -dx, -dy, r2, &c->sums[2 * j], &c->sums[2 * j + 1]);
+  WallCtx *c = (WallCtx *)ctx;
+  sph_iact_wall(c->h, c->f, &c->part[j], dx, dy, r2, &c->sums[2 * i], &c->sums[2 * i + 1]);
 }
 
-static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachPair(cl, rc2, c, PairWall); }
+static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachBoundaryFluidPair(cl, rc2, c, PairWall); }
 
 PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
 {
