@@ -12,4 +12,10 @@ static inline double sph_diffusion_rate(double coef, double rho_i, double rho_j,
 {
   return coef * (rho_j - rho_i - drho_h) * (-F) * (r2 / (r2 + eta2)) * (m_j / rho_j);
 }
+
+/* The same with j's volume V_j = m_j / rho_j computed beforehand (bit for bit the same value). */
+static inline double sph_diffusion_rate_v(double coef, double rho_i, double rho_j, double V_j, double drho_h, double F, double r2, double eta2)
+{
+  return coef * (rho_j - rho_i - drho_h) * (-F) * (r2 / (r2 + eta2)) * V_j;
+}
 #endif

@@ -14,7 +14,16 @@
 typedef struct {
   PetscReal vx, vy, rho, p, m;
   PetscInt  kind;
+  PetscReal pr, V; /* p / rho^2 and m / rho, per particle rather than per pair: sph_part_derive */
 } SPHPart;
+
+/* The values a pair reads that depend on one particle only, computed once per evaluation (the same expressions as
+   per pair, so the sums are bit for bit the same). */
+static inline void sph_part_derive(SPHPart *a)
+{
+  a->pr = a->p / (a->rho * a->rho);
+  a->V  = a->m / a->rho;
+}
 
 /* What the sums accumulate for one particle: drho/dt, dv/dt (pressure and viscous parts) and
    mu = max_j h|v_ij.r_ij|/(r_ij^2 + eta^2), which sets the viscous time-step criterion. */
@@ -27,16 +36,18 @@ typedef struct {
   PetscReal h, eta2;              /* eta^2 = 0.01 h^2 */
   PetscReal alpha_c0[2], beta[2]; /* viscosity Pi = (-alpha c0 mu + beta mu^2) / rho_bar; [1] fluid-boundary pairs */
   PetscReal dcoef, hydro[2];      /* diffusion: 2 delta h c0; rho0/c0^2 (-f) for the hydrostatic part */
+  PetscReal kf[2];                /* the kernel's constants: sph_kernel_f_pre */
 } SPHIactConsts;
 
 /* One pair of eq. 4, dx = x_i - x_j, r2 = |dx|^2 < 4 h^2. visc, diff and kgc are compile-time constants at each
    call site, so a variant without viscosity, diffusion or correction has none of their code. diff: 0 none,
    1 Molteni-Colagrossi, 2 with Fourtakas' hydrostatic correction. Li, Lj: correction matrices (Lxx, Lxy, Lyy),
-   read only with kgc. Boundary-boundary pairs contribute nothing (rigid walls). */
+   read only with kgc. Boundary-boundary pairs contribute nothing (rigid walls). pi and pj carry sph_part_derive's
+   values. */
 static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactConsts *c, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, PetscReal r2, SPHRate *ri, SPHRate *rj, const int visc, const int diff, const int kgc)
 {
   if (pi->kind != SPH_KIND_FLUID && pj->kind != SPH_KIND_FLUID) return;
-  const PetscReal r = PetscSqrtReal(r2), F = sph_kernel_f(r, c->h);
+  const PetscReal r = PetscSqrtReal(r2), F = sph_kernel_f_pre(r, c->h, c->kf);
   const PetscReal gx = F * dx, gy = F * dy; /* grad_i W_ij */
   PetscReal       Gx = gx, Gy = gy;         /* the gradient in the momentum equation: corrected by (L_i + L_j)/2 */
   if (kgc) {
@@ -47,7 +58,7 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   const PetscReal vg = vx * gx + vy * gy, vr = vx * dx + vy * dy;
   const PetscReal rhoi = pi->rho, rhoj = pj->rho, mi = pi->m, mj = pj->m;
   const PetscReal muij = c->h * vr / (r2 + c->eta2);
-  PetscReal       P = pi->p / (rhoi * rhoi) + pj->p / (rhoj * rhoj);
+  PetscReal       P = pi->pr + pj->pr;
 
   if (visc && vr < 0) {
     const int b = pi->kind != SPH_KIND_FLUID || pj->kind != SPH_KIND_FLUID;
@@ -57,8 +68,8 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   rj->drho += mi * vg;
   if (diff && pi->kind == SPH_KIND_FLUID && pj->kind == SPH_KIND_FLUID) {
     const PetscReal dh = diff == 2 ? c->hydro[0] * dx + c->hydro[1] * dy : 0.0; /* rho^H_j - rho^H_i */
-    ri->drho += sph_diffusion_rate(c->dcoef, rhoi, rhoj, mj, dh, F, r2, c->eta2);
-    rj->drho += sph_diffusion_rate(c->dcoef, rhoj, rhoi, mi, -dh, F, r2, c->eta2);
+    ri->drho += sph_diffusion_rate_v(c->dcoef, rhoi, rhoj, pj->V, dh, F, r2, c->eta2);
+    rj->drho += sph_diffusion_rate_v(c->dcoef, rhoj, rhoi, pi->V, -dh, F, r2, c->eta2);
   }
   ri->ax -= mj * P * Gx;
   ri->ay -= mj * P * Gy;

@@ -33,4 +33,20 @@ static inline double sph_kernel_f(double r, double h)
   if (q < 2.0) { const double t = 2.0 - q; return -0.75 * s / h * t * t / r; }
   return 0.0;
 }
+/* F with its constants computed once: kf[0] = sigma / h^2, kf[1] = -0.75 sigma / h (sph_kernel_f_consts); the
+   same operations in the same order as sph_kernel_f, so the same bits. */
+static inline void sph_kernel_f_consts(double h, double kf[2])
+{
+  const double s = sph_kernel_sigma(h);
+  kf[0] = s / (h * h);
+  kf[1] = -0.75 * s / h;
+}
+
+static inline double sph_kernel_f_pre(double r, double h, const double kf[2])
+{
+  const double q = r / h;
+  if (q < 1.0) return kf[0] * (-3.0 + 2.25 * q);
+  if (q < 2.0) { const double t = 2.0 - q; return kf[1] * t * t / r; }
+  return 0.0;
+}
 #endif

@@ -21,11 +21,13 @@ static PetscReal ViscousAx(PetscInt kj, PetscReal visc_boundary)
   SPHParams       par;
   SPHIactConsts   k;
   const PetscReal f[2] = {0, 0};
-  SPHPart         pi = {1.0, 0, 1000, 0, 0.1, SPH_KIND_FLUID}, pj = {0, 0, 1000, 0, 0.1, kj};
+  SPHPart         pi = {1.0, 0, 1000, 0, 0.1, SPH_KIND_FLUID, 0, 0}, pj = {0, 0, 1000, 0, 0.1, kj, 0, 0};
   SPHRate         ri = {0, 0, 0, 0}, rj = {0, 0, 0, 0};
 
   Params(&par, 0.1, visc_boundary);
   SPHIactConstsSet(&par, f, &k);
+  sph_part_derive(&pi);
+  sph_part_derive(&pj);
   sph_iact_rates(&k, &pi, &pj, NULL, NULL, -0.01, 0.0, 1e-4, &ri, &rj, 1, 0, 0);
   ck_assert_double_eq_tol(ri.ax + rj.ax, 0.0, 1e-12); /* equal masses: the pair conserves momentum */
   return ri.ax;
@@ -49,6 +51,7 @@ static void RandomPart(SPHPart *p, PetscInt kind)
 {
   p->vx = Uniform(-1, 1); p->vy = Uniform(-1, 1); p->rho = Uniform(990, 1010); p->m = Uniform(0.09, 0.11); p->kind = kind;
   p->p  = sph_eos_pressure(p->rho, 1000, 1e5, 7);
+  sph_part_derive(p);
 }
 
 static void Variant(const SPHIactConsts *k, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, SPHRate *ri, SPHRate *rj, int v)

@@ -160,6 +160,7 @@ START_TEST(rates_match_all_pairs)
     a->vx = Rand(-0.5, 0.5); a->vy = Rand(-0.5, 0.5); a->rho = Rand(995, 1005); a->m = par.rho0 * par.dx * par.dx * Rand(0.9, 1.1);
     a->kind = r < 7 ? SPH_KIND_FLUID : (r < 9 ? SPH_KIND_BOUNDARY : SPH_KIND_MOVING);
     a->p = sph_eos_pressure(a->rho, par.rho0, par.B, par.gamma);
+    sph_part_derive(a);
     if (DecompOwner(&dec, pos[2 * p], pos[2 * p + 1]) != rank) continue;
     x[2 * n] = pos[2 * p]; x[2 * n + 1] = pos[2 * p + 1]; v[2 * n] = a->vx; v[2 * n + 1] = a->vy;
     rho[n] = a->rho; m[n] = a->m; kind[n] = a->kind; gidx[n] = p; n++;
@@ -178,6 +179,7 @@ START_TEST(rates_match_all_pairs)
     }
     wall[i].rho = sph_eos_density(sph_wall_pressure(num, den), par.rho0, par.B, par.gamma);
     wall[i].p   = sph_eos_pressure(wall[i].rho, par.rho0, par.B, par.gamma);
+    sph_part_derive(&wall[i]);
   }
   for (int variant = 0; variant < 24; variant++) {
     const int      extrap = variant / 12;

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include "sph_kernel.h"
+#include "sph_diffusion.h"
 #include "sph_eos.h"
 #include "sph_integrator.h"
 #include "sph_damping.h"
@@ -54,6 +55,21 @@ START_TEST(kernel_support)
   /* continuous at r = h */
   ck_assert(fabs(sph_kernel_w(h * (1 - 1e-12), h) - sph_kernel_w(h * (1 + 1e-12), h)) < 1e-9);
   ck_assert(isfinite(sph_kernel_f(0.0, h)));
+}
+END_TEST
+
+/* The precomputed forms the pair sums use give exactly the values of the plain ones. */
+START_TEST(precomputed_forms_are_bitwise_equal)
+{
+  for (double h = 0.001; h < 2.0; h *= 1.37) {
+    double kf[2];
+    sph_kernel_f_consts(h, kf);
+    for (double r = 1e-3 * h; r < 2.2 * h; r += 0.0137 * h) {
+      ck_assert_msg(sph_kernel_f_pre(r, h, kf) == sph_kernel_f(r, h), "F at h = %g, r = %g", h, r);
+      const double rho_i = 1000 + 7 * r / h, rho_j = 1003 - 5 * r / h, m = 0.37 * h * h;
+      ck_assert(sph_diffusion_rate_v(0.3, rho_i, rho_j, m / rho_j, 0.2, -r, r * r, 0.01 * h * h) == sph_diffusion_rate(0.3, rho_i, rho_j, m, 0.2, -r, r * r, 0.01 * h * h));
+    }
+  }
 }
 END_TEST
 
@@ -177,6 +193,7 @@ int main(void)
   tcase_add_test(tc, kernel_normalisation);
   tcase_add_test(tc, kernel_gradient_matches_fd);
   tcase_add_test(tc, kernel_support);
+  tcase_add_test(tc, precomputed_forms_are_bitwise_equal);
   tcase_add_test(tc, eos_round_trip_and_sound_speed);
   tcase_add_test(tc, predictor_corrector_second_order);
   tcase_add_test(tc, damping_zone_profile);

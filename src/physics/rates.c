@@ -46,6 +46,7 @@ void SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts 
   k->dcoef       = 2.0 * par->delta * par->h * par->c0;
   k->hydro[0]    = -par->rho0 / (par->c0 * par->c0) * f[0];
   k->hydro[1]    = -par->rho0 / (par->c0 * par->c0) * f[1];
+  sph_kernel_f_consts(par->h, k->kf);
 }
 
 typedef struct {
@@ -177,6 +178,7 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   PetscCheck(!par->kgc || S->Lcap >= S->cap, PETSC_COMM_SELF, PETSC_ERR_ORDER, "-sph_kgc: SPHComputeCorrection must run before SPHComputeRates");
   for (PetscInt s = 0; s < cl->n; s++) {
     S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
+    sph_part_derive(&S->part[s]);
     S->rate[s].drho = S->rate[s].ax = S->rate[s].ay = S->rate[s].mu = 0.0;
   }
   c.part = S->part;
