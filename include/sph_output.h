@@ -25,6 +25,10 @@ typedef struct {
   PetscLogDouble wall;
   PetscInt       cells[2], rank_grid[2];
   const char    *failure; /* why the run stopped early, or NULL */
+  /* work at the last step: pairs tested and within 2h over all ranks, and max/mean over the ranks of the pairs
+     within 2h and of the owned particles (the load imbalance) */
+  PetscInt64     candidates, within;
+  PetscReal      imbalance_pairs, imbalance_particles;
 } RunSummary;
 
 /* Creates -output_dir and starts diagnostics.csv (collective). */

@@ -62,7 +62,8 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *o
    whether it is fluid: the values the sums read are gathered by the physics through src[]. */
 typedef struct {
   PetscInt   n, cap;
-  PetscInt   gx, gy;              /* local cells, owned plus one ring */
+  PetscInt   gx, gy;              /* local cells over the rank's box and the ghost radius around it */
+  PetscReal  lo[2], iw[2];        /* their origin and inverse width (width at least the support 2h) */
   PetscInt  *start;               /* gx*gy + 1 offsets into the sorted slots */
   PetscInt  *fend;                /* end of each cell's fluid slots: [start[c], fend[c]) fluid, then the others */
   PetscInt  *bcursor;             /* scratch for the scatter of the others */
@@ -75,11 +76,13 @@ typedef struct {
   PetscReal *x, *y;
 } CellList;
 
-PetscErrorCode CellListCreate(const Decomp *dec, CellList *cl);
+/* Cells of the rank's box widened by radius (the halo's) on every side, as narrow as support (2h) allows: finer
+   than the decomposition's cells, which carry the migration skin, so fewer candidate pairs are tested. */
+PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal support, CellList *cl);
 PetscErrorCode CellListDestroy(CellList *cl);
 /* Counting sort of n owned particles (x interleaved, kinds kind) and ng ghosts (xg, kindg) into cl. NULL kinds:
    every particle counts as fluid (no pair is skipped). */
-PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg);
+PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg);
 
 /* After HaloExchange and CellListBuild: nc values per slot (byslot[nc s + c]) of every owned particle sent to its
    ghosts on the neighbours, written into their ghost slots. For quantities computed from the sums (kernel

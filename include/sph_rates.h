@@ -30,6 +30,9 @@ PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHPa
 /* Pressure of every slot from the equation of state, then the rates: complete for owned slots (pressure and
    viscous parts, no body force; f only enters the hydrostatic part of the diffusion). */
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);
+/* The pairs the sums' loop tests on this rank (candidates) and those within the support 2h (pairs of two boundary
+   particles are never tested), for the benchmarks. */
+void           SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within);
 /* The constants of the pair sums for these parameters and body force. */
 void           SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k);
 #endif

@@ -45,7 +45,7 @@ START_TEST(neighbours_match_brute_force)
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, NULL, NULL, &dec) == 0);
   ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
-  ck_assert(CellListCreate(&dec, &cl) == 0);
+  ck_assert(CellListCreate(&dec, halo.radius, rc, &cl) == 0);
   /* the same global set on every rank: random points, points exactly on every rank-box corner, and points up to
      skin/2 outside their owner's box (drift since the last migration) */
   all = malloc(sizeof(PetscReal) * 2 * (N + 64));
@@ -94,7 +94,7 @@ START_TEST(neighbours_match_brute_force)
     ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
     ck_assert(HaloExchange(&halo, &dec, &own) == 0);
   }
-  ck_assert(CellListBuild(&cl, &dec, n, x, NULL, halo.nghost, halo.ghost.x, NULL) == 0);
+  ck_assert(CellListBuild(&cl, n, x, NULL, halo.nghost, halo.ghost.x, NULL) == 0);
   {
     PetscInt  *count = calloc(cl.n, sizeof(PetscInt));
     PetscReal *idsum = calloc(cl.n, sizeof(PetscReal)), *idsq = calloc(cl.n, sizeof(PetscReal)), *id = malloc(sizeof(PetscReal) * (cl.n + 1));
@@ -151,7 +151,7 @@ START_TEST(rates_match_all_pairs)
   par.visc_boundary = 0.5;
   ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, NULL, NULL, &dec) == 0);
   ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
-  ck_assert(CellListCreate(&dec, &cl) == 0);
+  ck_assert(CellListCreate(&dec, halo.radius, rc, &cl) == 0);
   srand(2718); /* the same global set on every rank, as dense as a lattice of spacing dx */
   for (PetscInt p = 0; p < N; p++) {
     SPHPart *a = &all[p];
@@ -167,7 +167,7 @@ START_TEST(rates_match_all_pairs)
   }
   ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
   ck_assert(HaloExchange(&halo, &dec, &own) == 0);
-  ck_assert(CellListBuild(&cl, &dec, n, x, kind, halo.nghost, halo.ghost.x, halo.ghost.kind) == 0);
+  ck_assert(CellListBuild(&cl, n, x, kind, halo.nghost, halo.ghost.x, halo.ghost.kind) == 0);
   SPHPart *wall = malloc(sizeof(SPHPart) * N); /* the same set with boundary densities from the fluid around them */
   for (PetscInt i = 0; i < N; i++) {
     PetscReal num = 0, den = 0;

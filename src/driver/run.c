@@ -41,6 +41,23 @@ static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscReal *next
   PetscFunctionReturn(0);
 }
 
+/* Pairs and particles per rank on the last cell list: the benchmarks' candidate ratio and load imbalance. */
+static PetscErrorCode WorkStats(Sim *sim, RunSummary *sum)
+{
+  PetscInt64 loc[3], tot[3], mx[3];
+
+  PetscFunctionBeginUser;
+  SPHPairCounts(&sim->cl, sim->par.h, &loc[0], &loc[1]);
+  loc[2] = sim->cl.nowned;
+  PetscCallMPI(MPI_Allreduce(loc, tot, 3, MPIU_INT64, MPI_SUM, sim->comm));
+  PetscCallMPI(MPI_Allreduce(loc, mx, 3, MPIU_INT64, MPI_MAX, sim->comm));
+  sum->candidates          = tot[0];
+  sum->within              = tot[1];
+  sum->imbalance_pairs     = tot[1] > 0 ? (PetscReal)mx[1] * sim->size / (PetscReal)tot[1] : 1.0;
+  sum->imbalance_particles = tot[2] > 0 ? (PetscReal)mx[2] * sim->size / (PetscReal)tot[2] : 1.0;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SimRun(Sim *sim)
 {
   Output           out;
@@ -79,7 +96,8 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL};
+  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL, 0, 0, 1, 1};
+  PetscCall(WorkStats(sim, &sum));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
     char      msg[1024];
     ParticleView P;

@@ -154,7 +154,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   skin_dist = 0.5 * (cellw - 2.0 * sim->par.h);
   PetscCall(Decompose(sim, cellw));
   PetscCall(HaloCreate(comm, 2.0 * sim->par.h + skin_dist, &sim->halo));
-  PetscCall(CellListCreate(&sim->dec, &sim->cl));
+  PetscCall(CellListCreate(&sim->dec, sim->halo.radius, 2.0 * sim->par.h, &sim->cl));
   PetscCall(Lay(sim));
   PetscCall(MigratorCreate(sim->sw, skin_dist, sim->par.cfl, sim->par.h, sim->par.c0, &sim->mig));
   for (int d = 0; d < 2; d++) {

@@ -48,7 +48,7 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t)
   PetscCall(HaloExchange(&sim->halo, &sim->dec, &P));
   PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
   PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
-  PetscCall(CellListBuild(&sim->cl, &sim->dec, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
+  PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
   PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
   PetscCall(SimRestoreParticles(sim, &P));

@@ -123,6 +123,8 @@ PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunS
     fprintf(f, "{\n  \"scene\": \"%s\",\n  \"ranks\": %d,\n  \"fluid_particles\": %" PetscInt_FMT ",\n  \"boundary_particles\": %" PetscInt_FMT ",\n", s->scene, (int)s->ranks, s->nfluid, s->nbound);
     fprintf(f, "  \"steps\": %" PetscInt_FMT ",\n  \"migrations\": %" PetscInt_FMT ",\n  \"t_final_s\": %.10g,\n  \"wall_seconds\": %.6g,\n", s->steps, s->migrations, (double)s->t, (double)s->wall);
     fprintf(f, "  \"fluid_particle_steps_per_second\": %.6g,\n", s->wall > 0 ? (double)s->nfluid * (double)s->steps / (double)s->wall : 0.0);
+    fprintf(f, "  \"candidate_pairs\": %lld,\n  \"pairs_within_2h\": %lld,\n  \"candidates_per_pair\": %.4g,\n", (long long)s->candidates, (long long)s->within, s->within > 0 ? (double)s->candidates / (double)s->within : 0.0);
+    fprintf(f, "  \"imbalance_pairs_max_over_mean\": %.4g,\n  \"imbalance_particles_max_over_mean\": %.4g,\n", (double)s->imbalance_pairs, (double)s->imbalance_particles);
     fprintf(f, "  \"parameters\": ");
     JsonParameters(f, par);
     fprintf(f, ",\n  \"cell_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n  \"rank_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n", s->cells[0], s->cells[1], s->rank_grid[0], s->rank_grid[1]);

@@ -1,12 +1,21 @@
 /* Rank-local cell list: a counting sort of owned plus ghost particles over the owned cells and one ring. */
 #include "sph_parallel.h"
 
-PetscErrorCode CellListCreate(const Decomp *dec, CellList *cl)
+PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal support, CellList *cl)
 {
+  const PetscReal *box = dec->box[4];
+
   PetscFunctionBeginUser;
+  PetscCheck(support > 0 && radius >= support, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Cell list: the ghost radius %g must cover the support %g > 0", (double)radius, (double)support);
   PetscCall(PetscMemzero(cl, sizeof(*cl)));
-  cl->gx = dec->xm + 2;
-  cl->gy = dec->ym + 2;
+  for (int d = 0; d < 2; d++) {
+    const PetscReal ext = box[2 * d + 1] - box[2 * d] + 2.0 * radius;
+    const PetscInt  g   = PetscMax(1, (PetscInt)PetscFloorReal(ext / support * (1.0 - 1e-12)));
+    cl->lo[d] = box[2 * d] - radius;
+    cl->iw[d] = g / ext;
+    if (d == 0) cl->gx = g;
+    else cl->gy = g;
+  }
   PetscCall(PetscCalloc5(cl->gx * cl->gy + 1, &cl->start, cl->gx * cl->gy, &cl->nown, cl->gx * cl->gy, &cl->cursor, cl->gx * cl->gy, &cl->fend, cl->gx * cl->gy, &cl->bcursor));
   PetscFunctionReturn(0);
 }
@@ -29,10 +38,10 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg)
+PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg)
 {
   const PetscInt  ntot = n + ng, ncell = cl->gx * cl->gy;
-  const PetscReal iw0 = 1.0 / dec->w[0], iw1 = 1.0 / dec->w[1];
+  const PetscReal iw0 = cl->iw[0], iw1 = cl->iw[1];
 
   PetscFunctionBeginUser;
   PetscCall(Reserve(cl, ntot));
@@ -42,7 +51,7 @@ PetscErrorCode CellListBuild(CellList *cl, const Decomp *dec, PetscInt n, const 
   for (PetscInt c = 0; c < ncell; c++) cl->nown[c] = cl->fend[c] = 0;
   for (PetscInt q = 0; q < ntot; q++) {
     const PetscReal *r = q < n ? &x[2 * q] : &xg[2 * (q - n)];
-    const PetscInt   c = DecompCellIndex((r[0] - dec->lo[0]) * iw0 - dec->xs + 1, cl->gx) + cl->gx * DecompCellIndex((r[1] - dec->lo[1]) * iw1 - dec->ys + 1, cl->gy);
+    const PetscInt   c = DecompCellIndex((r[0] - cl->lo[0]) * iw0, cl->gx) + cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * iw1, cl->gy);
     const PetscInt   k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
     cl->cell[q] = k == SPH_KIND_FLUID ? c : -1 - c; /* the sign keeps the kind for the scatter */
     cl->start[c + 1]++;

@@ -165,6 +165,19 @@ PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHPa
   PetscFunctionReturn(0);
 }
 
+static inline __attribute__((always_inline)) void PairCount(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  (void)i; (void)j; (void)dx; (void)dy; (void)r2;
+  (*(PetscInt64 *)ctx)++;
+}
+
+void SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within)
+{
+  *candidates = *within = 0;
+  CellListForEachPair(cl, PETSC_MAX_REAL, candidates, PairCount);
+  CellListForEachPair(cl, 4.0 * h * h, within, PairCount);
+}
+
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
 {
   static void (*const sums[2][2][3])(const CellList *, PetscReal, RatesCtx *) = {
