@@ -20,7 +20,7 @@ typedef struct {
 typedef struct {
   const char    *scene;
   PetscMPIInt    ranks;
-  PetscInt       nfluid, nbound, steps, migrations;
+  PetscInt       nfluid, nbound, steps, migrations, rebalances;
   PetscReal      t;
   PetscLogDouble wall;
   PetscInt       cells[2], rank_grid[2];

@@ -24,7 +24,13 @@ PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], Pets
 /* wx[M], wy[N]: work per cell column and row (same on every rank) to balance the cuts; NULL: PETSc's even cuts. */
 PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec);
 PetscErrorCode DecompDestroy(Decomp *dec);
+/* The same cell and rank grids cut anew where the work per cell column and row (wx[M], wy[N], the same on every
+   rank) balances (collective); particles must then migrate to their new owners. */
+PetscErrorCode DecompRecut(Decomp *dec, const PetscReal *wx, const PetscReal *wy);
 PetscMPIInt    DecompOwner(const Decomp *dec, PetscReal x, PetscReal y);
+
+/* Relative cost of a particle in the sums, for the cuts: pairs of two boundary particles are never visited. */
+static inline PetscReal ParticleWork(PetscInt kind) { return kind == SPH_KIND_FLUID ? 1.0 : 0.25; }
 
 /* floor(s) clamped to [0, n): the one cell-index rule of the decomposition, the work histogram and the cell list.
    Clamping in floating point first avoids an overflowing cast; NaN goes to cell 0. */

@@ -27,6 +27,7 @@ typedef struct {
   PetscBool boundary_extrapolate; /* boundary pressure from the fluid around it (Adami et al. 2012); off: the seed */
   /* time and the checks every step makes */
   PetscReal max_density_dev; /* a fluid particle with |rho/rho0 - 1| beyond this stops the run */
+  PetscReal rebalance;       /* new cuts once max/mean of the ranks' work passes this; 0 never */
   PetscReal cfl;
   PetscReal tfinal;     /* s */
   PetscInt  max_steps;  /* stop after this many steps (-1: no limit) */

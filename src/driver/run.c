@@ -96,7 +96,7 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL, 0, 0, 1, 1};
+  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->nrebalance, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL, 0, 0, 1, 1};
   PetscCall(WorkStats(sim, &sum));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
     char      msg[1024];

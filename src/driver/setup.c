@@ -12,7 +12,7 @@ typedef struct {
 static PetscErrorCode WorkEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscInt body, PetscReal rho)
 {
   WorkSink       *s = (WorkSink *)sink->ctx;
-  const PetscReal wt = kind == SPH_KIND_FLUID ? 1.0 : 0.25; /* boundary-boundary pairs are skipped: cheaper */
+  const PetscReal wt = ParticleWork(kind);
   const PetscInt  i  = DecompCellIndex((x - s->lo[0]) / s->w[0], s->M);
   const PetscInt  j  = DecompCellIndex((y - s->lo[1]) / s->w[1], s->N);
 

@@ -22,6 +22,57 @@ PetscErrorCode SimRegisterEvents(void)
   PetscFunctionReturn(0);
 }
 
+/* max/mean over the ranks of the work of their owned particles (collective). */
+static PetscErrorCode Imbalance(Sim *sim, PetscReal *imb)
+{
+  ParticleView P;
+  PetscReal    w = 0, wmax, wsum;
+
+  PetscFunctionBeginUser;
+  PetscCall(SimGetParticles(sim, &P));
+  for (PetscInt p = 0; p < P.n; p++) w += ParticleWork(P.kind[p]);
+  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCallMPI(MPI_Allreduce(&w, &wmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
+  PetscCallMPI(MPI_Allreduce(&w, &wsum, 1, MPIU_REAL, MPI_SUM, sim->comm));
+  *imb = wsum > 0 ? wmax * sim->size / wsum : 1.0;
+  PetscFunctionReturn(0);
+}
+
+/* After a migration: if the ranks' work is out of balance by more than -sph_rebalance (and by more than a tenth
+   beyond what the last new cuts achieved: cuts along columns and rows cannot balance every flow), new cuts from the
+   work per cell column and row and a second migration to the new owners, with the same checks of counts, mass and
+   ids. */
+static PetscErrorCode Rebalance(Sim *sim)
+{
+  ParticleView P;
+  PetscReal   *hist;
+  Decomp      *dec = &sim->dec;
+  PetscBool    migrated;
+
+  PetscFunctionBeginUser;
+  PetscCall(Imbalance(sim, &sim->imbalance));
+  if (sim->par.rebalance <= 0 || sim->imbalance <= PetscMax(sim->par.rebalance, 1.1 * sim->imbalance_cut)) PetscFunctionReturn(0);
+  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(PetscCalloc1(dec->M + dec->N, &hist));
+  for (PetscInt p = 0; p < P.n; p++) {
+    const PetscReal wt = ParticleWork(P.kind[p]);
+    hist[DecompCellIndex((P.x[2 * p] - dec->lo[0]) / dec->w[0], dec->M)] += wt;
+    hist[dec->M + DecompCellIndex((P.x[2 * p + 1] - dec->lo[1]) / dec->w[1], dec->N)] += wt;
+  }
+  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist, (PetscMPIInt)(dec->M + dec->N), MPIU_REAL, MPI_SUM, sim->comm));
+  PetscCall(DecompRecut(dec, hist, hist + dec->M));
+  PetscCall(PetscFree(hist));
+  PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
+  PetscCall(CellListCreate(dec, sim->halo.radius, 2.0 * sim->par.h, &sim->cl));
+  sim->mig.force = PETSC_TRUE;
+  PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, dec, sim->vmax_prev, sim->step, sim->t, &migrated));
+  sim->nrebalance++;
+  PetscCall(Imbalance(sim, &sim->imbalance_cut));
+  sim->imbalance = sim->imbalance_cut;
+  PetscFunctionReturn(0);
+}
+
 /* Hands particles to their owners once one may leave the skin; the slots then refer to the old local order. */
 static PetscErrorCode PhaseMigrate(Sim *sim)
 {
@@ -30,6 +81,7 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.migrate, 0, 0, 0, 0));
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, &sim->dec, sim->vmax_prev, sim->step, sim->t, &migrated));
+  if (migrated && sim->size > 1) PetscCall(Rebalance(sim));
   if (migrated) sim->rates_valid = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(SimLogEvents.migrate, 0, 0, 0, 0));
   PetscFunctionReturn(0);

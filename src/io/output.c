@@ -121,7 +121,7 @@ PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunS
     f = fopen(path, "w");
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path);
     fprintf(f, "{\n  \"scene\": \"%s\",\n  \"ranks\": %d,\n  \"fluid_particles\": %" PetscInt_FMT ",\n  \"boundary_particles\": %" PetscInt_FMT ",\n", s->scene, (int)s->ranks, s->nfluid, s->nbound);
-    fprintf(f, "  \"steps\": %" PetscInt_FMT ",\n  \"migrations\": %" PetscInt_FMT ",\n  \"t_final_s\": %.10g,\n  \"wall_seconds\": %.6g,\n", s->steps, s->migrations, (double)s->t, (double)s->wall);
+    fprintf(f, "  \"steps\": %" PetscInt_FMT ",\n  \"migrations\": %" PetscInt_FMT ",\n  \"rebalances\": %" PetscInt_FMT ",\n  \"t_final_s\": %.10g,\n  \"wall_seconds\": %.6g,\n", s->steps, s->migrations, s->rebalances, (double)s->t, (double)s->wall);
     fprintf(f, "  \"fluid_particle_steps_per_second\": %.6g,\n", s->wall > 0 ? (double)s->nfluid * (double)s->steps / (double)s->wall : 0.0);
     fprintf(f, "  \"candidate_pairs\": %lld,\n  \"pairs_within_2h\": %lld,\n  \"candidates_per_pair\": %.4g,\n", (long long)s->candidates, (long long)s->within, s->within > 0 ? (double)s->candidates / (double)s->within : 0.0);
     fprintf(f, "  \"imbalance_pairs_max_over_mean\": %.4g,\n  \"imbalance_particles_max_over_mean\": %.4g,\n", (double)s->imbalance_pairs, (double)s->imbalance_particles);

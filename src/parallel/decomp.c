@@ -28,39 +28,36 @@ PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], Pets
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec)
+/* A new DMDA with the rank grid kept and cuts where the work per cell column (wx) and row (wy) balances. */
+static PetscErrorCode Cut(MPI_Comm comm, Decomp *dec, const PetscReal *wx, const PetscReal *wy)
 {
-  PetscInt *lxw = NULL, *lyw = NULL;
+  PetscInt *lxw, *lyw;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc2(dec->pm, &lxw, dec->pn, &lyw));
+  BalanceRanges(wx, dec->M, dec->pm, lxw);
+  BalanceRanges(wy, dec->N, dec->pn, lyw);
+  PetscCall(DMDestroy(&dec->da));
+  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm, dec->pn, 1, 1, lxw, lyw, &dec->da));
+  PetscCall(DMSetUp(dec->da));
+  PetscCall(PetscFree2(lxw, lyw));
+  PetscFunctionReturn(0);
+}
+
+/* Everything the rest of the code reads, from the DMDA: owned cells, rank grid, ownership starts, neighbours and
+   their boxes. */
+static PetscErrorCode Finish(MPI_Comm comm, Decomp *dec)
+{
   const PetscInt    *lx, *ly;
   const PetscMPIInt *nb;
   PetscMPIInt        rank;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscMemzero(dec, sizeof(*dec)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  for (int d = 0; d < 2; d++) PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d, (double)lo[d], (double)hi[d]);
-  PetscCall(DecompGridSize(lo, hi, minwidth, &dec->M, &dec->N));
-  PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)minwidth);
-  for (int d = 0; d < 2; d++) dec->lo[d] = lo[d];
-  dec->w[0] = (hi[0] - lo[0]) / dec->M;
-  dec->w[1] = (hi[1] - lo[1]) / dec->N;
-  /* stencil width 1 and a box stencil give the 8 neighbour ranks; DMDA needs at least one cell per rank */
-  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &dec->da));
-  PetscCall(DMSetUp(dec->da));
-  if (wx && wy) {
-    /* keep PETSc's rank grid, but cut it where the work (particles per column and row) is balanced */
-    PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-    PetscCall(PetscMalloc2(dec->pm, &lxw, dec->pn, &lyw));
-    BalanceRanges(wx, dec->M, dec->pm, lxw);
-    BalanceRanges(wy, dec->N, dec->pn, lyw);
-    PetscCall(DMDestroy(&dec->da));
-    PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm, dec->pn, 1, 1, lxw, lyw, &dec->da));
-    PetscCall(DMSetUp(dec->da));
-    PetscCall(PetscFree2(lxw, lyw));
-  }
   PetscCall(DMDAGetCorners(dec->da, &dec->xs, &dec->ys, NULL, &dec->xm, &dec->ym, NULL));
   PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
   PetscCall(DMDAGetOwnershipRanges(dec->da, &lx, &ly, NULL));
+  PetscCall(PetscFree2(dec->cx, dec->cy));
   PetscCall(PetscMalloc2(dec->pm + 1, &dec->cx, dec->pn + 1, &dec->cy));
   dec->cx[0] = dec->cy[0] = 0;
   for (PetscInt i = 0; i < dec->pm; i++) dec->cx[i + 1] = dec->cx[i] + lx[i];
@@ -72,10 +69,45 @@ PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscRea
     const PetscInt ox = k % 3 - 1, oy = k / 3 - 1, qi = dec->pi + ox, qj = dec->pj + oy;
     dec->nb[k] = nb[k];
     if (nb[k] < 0) continue;
-    dec->box[k][0] = lo[0] + dec->w[0] * dec->cx[qi];
-    dec->box[k][1] = lo[0] + dec->w[0] * dec->cx[qi + 1];
-    dec->box[k][2] = lo[1] + dec->w[1] * dec->cy[qj];
-    dec->box[k][3] = lo[1] + dec->w[1] * dec->cy[qj + 1];
+    dec->box[k][0] = dec->lo[0] + dec->w[0] * dec->cx[qi];
+    dec->box[k][1] = dec->lo[0] + dec->w[0] * dec->cx[qi + 1];
+    dec->box[k][2] = dec->lo[1] + dec->w[1] * dec->cy[qj];
+    dec->box[k][3] = dec->lo[1] + dec->w[1] * dec->cy[qj + 1];
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(dec, sizeof(*dec)));
+  for (int d = 0; d < 2; d++) PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d, (double)lo[d], (double)hi[d]);
+  PetscCall(DecompGridSize(lo, hi, minwidth, &dec->M, &dec->N));
+  PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)minwidth);
+  for (int d = 0; d < 2; d++) dec->lo[d] = lo[d];
+  dec->w[0] = (hi[0] - lo[0]) / dec->M;
+  dec->w[1] = (hi[1] - lo[1]) / dec->N;
+  /* stencil width 1 and a box stencil give the 8 neighbour ranks; DMDA needs at least one cell per rank */
+  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &dec->da));
+  PetscCall(DMSetUp(dec->da));
+  PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  if (wx && wy) PetscCall(Cut(comm, dec, wx, wy)); /* PETSc's rank grid, cut where the work balances */
+  PetscCall(Finish(comm, dec));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode DecompRecut(Decomp *dec, const PetscReal *wx, const PetscReal *wy)
+{
+  MPI_Comm comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)dec->da, &comm));
+  PetscCall(PetscObjectReference((PetscObject)dec->da)); /* keeps comm alive while the old DMDA goes */
+  {
+    DM old = dec->da;
+    PetscCall(Cut(comm, dec, wx, wy));
+    PetscCall(Finish(comm, dec));
+    PetscCall(DMDestroy(&old));
   }
   PetscFunctionReturn(0);
 }

@@ -24,6 +24,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1)"),
   ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
   ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01, single particles reach 0.1 in an impact on a wall, a run at too large a time step passes 0.5"),
+  ENTRY("-sph_rebalance", rebalance, SPH_PARAM_REAL, "Cut the domain anew where the particle work balances whenever, at a migration, the largest rank's work exceeds this many times the mean (1, > 1); 0 keeps the cuts of t = 0"),
   ENTRY("-sph_boundary_extrapolate", boundary_extrapolate, SPH_PARAM_BOOL, "Boundary particles take the pressure of the fluid around them, extrapolated along the body force (Adami et al. 2012), instead of evolving their density by continuity (the seed's dynamic boundaries, which keep the compression of an impact and hold the fluid a spacing or more off the wall afterwards)"),
   ENTRY("-sph_cfl", cfl, SPH_PARAM_REAL, "Time-step factor on Monaghan's force and acoustic criteria (1); the dam break is stable to 0.7 with the shipped settings, the seed's scheme to about 0.3"),
   ENTRY("-sph_tfinal", tfinal, SPH_PARAM_REAL, "End time (s)"),
@@ -56,6 +57,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->boundary_extrapolate = PETSC_FALSE;
   par->kgc             = PETSC_FALSE;
   par->cfl             = 0.3;
+  par->rebalance       = 1.2;
   par->max_density_dev = 0.2; /* an impact's peaks reach 0.1 (dam break on a wall, H/dx 60); a blow-up passes 0.5 */
   par->tfinal          = 1.0;
   par->max_steps       = -1;
@@ -92,6 +94,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must be in [0, 1] (usual 0.1)", (double)par->delta);
   PetscCheck(par->wall_rows >= 1 && par->wall_rows <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_wall_rows %" PetscInt_FMT " must be in [1, 8]", par->wall_rows);
+  PetscCheck(par->rebalance == 0 || par->rebalance > 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rebalance %g must be 0 (never) or > 1 (the largest rank's work over the mean)", (double)par->rebalance);
   PetscCheck(par->max_density_dev > 0 && par->max_density_dev <= 10.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_max_density_dev %g must be in (0, 10] (weakly compressible flow stays near 0.01)", (double)par->max_density_dev);
   PetscCheck(par->cfl > 0 && par->cfl <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)par->cfl);
   PetscCheck(par->tfinal >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_tfinal %g must be >= 0 s", (double)par->tfinal);
