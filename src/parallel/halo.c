@@ -99,8 +99,17 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P
   int             nreq = 0;
 
   PetscFunctionBeginUser;
+  for (int k = 0; k < 9; k++) halo->nsend[k] = halo->nrecv[k] = 0;
+  {
+    PetscBool alone = PETSC_TRUE; /* one rank: nothing to look at, nothing to send */
+    for (int k = 0; k < 9; k++)
+      if (k != 4 && dec->nb[k] >= 0) alone = PETSC_FALSE;
+    if (alone) {
+      halo->nghost = 0;
+      PetscFunctionReturn(0);
+    }
+  }
   /* pass 1: count. Only particles near the rank's own faces can be within the radius of a neighbour's box. */
-  for (int k = 0; k < 9; k++) halo->nsend[k] = 0;
   for (PetscInt p = 0; p < n; p++) {
     const PetscReal px = x[2 * p], py = x[2 * p + 1];
     if (px > own[0] + halo->radius && px < own[1] - halo->radius && py > own[2] + halo->radius && py < own[3] - halo->radius) continue;
