@@ -215,3 +215,12 @@ foreach(rb fixed balanced)
 endforeach()
 add_test(NAME rebalance_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_rebalance.py ${RUNDIR}/rebalance_fixed ${RUNDIR}/rebalance_balanced)
 set_tests_properties(rebalance_check PROPERTIES LABELS "quick" FIXTURES_REQUIRED rebalance TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Free sloshing of the first mode: the period within 2 % of linear theory (0.4 m x 0.2 m deep, h/dx 20)
+add_test(NAME slosh_free_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/slosh_free.opts
+         -tank_length 0.4 -tank_height 0.4 -tank_depth 0.2 -slosh_tilt 0.01 -sph_dx 0.01 -sph_tfinal 2.3 -gauge_x 0.02
+         -measure_interval 0.005 -output_interval 0 -output_dir ${RUNDIR}/slosh_free -quiet)
+add_test(NAME slosh_free_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slosh_period.py ${RUNDIR}/slosh_free --tol 0.02)
+set_tests_properties(slosh_free_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP slosh_free TIMEOUT 300)
+set_tests_properties(slosh_free_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_free TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")

@@ -6,6 +6,7 @@ typedef PetscErrorCode (*SceneBuilder)(MPI_Comm, const SPHParams *, Scene *);
 PetscErrorCode SceneCreate_DamBreak(MPI_Comm, const SPHParams *, Scene *);
 PetscErrorCode SceneCreate_Still(MPI_Comm, const SPHParams *, Scene *);
 PetscErrorCode SceneCreate_Flume(MPI_Comm, const SPHParams *, Scene *);
+PetscErrorCode SceneCreate_Slosh(MPI_Comm, const SPHParams *, Scene *);
 static const struct {
   const char  *name;
   SceneBuilder build;
@@ -14,6 +15,7 @@ static const struct {
   {"dambreak", SceneCreate_DamBreak, "Martin & Moyce column collapsing along a dry bed"},
   {"still", SceneCreate_Still, "still water in a tank"},
   {"flume", SceneCreate_Flume, "the numerical wave tank: wavemaker, beach, obstacles, solitary waves"},
+  {"slosh", SceneCreate_Slosh, "a sloshing tank: free sloshing from a tilted surface, or surge by the body force"},
 };
 static const int nscene = (int)(sizeof(scene_table) / sizeof(scene_table[0]));
 
