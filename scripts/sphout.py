@@ -158,6 +158,34 @@ def phase_averaged_height(t, eta, period, harmonics=4):
     wave = c[0] + sum(c[2 * n - 1] * np.cos(n * w * tp) + c[2 * n] * np.sin(n * w * tp) for n in range(1, harmonics + 1))
     return wave.max() - wave.min()
 
+def sloshing_period_linear(L, h, g=9.81, n=1):
+    """Period of sloshing mode n in a rectangular tank by linear theory: omega^2 = g k tanh(k h), k = n pi / L."""
+    k = n * np.pi / L
+    return 2 * np.pi / np.sqrt(g * k * np.tanh(k * h))
+
+
+def damped_period(t, eta):
+    """Period and decay rate of a damped oscillation: c + exp(-lambda t) (p cos(omega t) + q sin(omega t)) fitted
+    to the record by least squares (omega and lambda by a search started from the zero crossings, the rest
+    linear). Returns (period, lambda, periods between downward zero crossings)."""
+    e = eta - np.nanmean(eta)
+    z = np.array([t[i - 1] + (t[i] - t[i - 1]) * e[i - 1] / (e[i - 1] - e[i]) for i in range(1, len(e)) if e[i - 1] > 0 >= e[i]])
+    P = np.diff(z)
+    if len(P) < 1:
+        raise ValueError('fewer than two downward zero crossings')
+
+    def resid(w, lam):
+        A = np.column_stack([np.ones_like(t), np.exp(-lam * t) * np.cos(w * t), np.exp(-lam * t) * np.sin(w * t)])
+        c = np.linalg.lstsq(A, e, rcond=None)[0]
+        return float(np.sum((A @ c - e) ** 2))
+
+    w0 = 2 * np.pi / P.mean()
+    best = min((resid(w, lam), w, lam) for w in np.linspace(0.8 * w0, 1.2 * w0, 401) for lam in np.linspace(0, 2.0, 41))
+    best = min([best] + [(resid(w, lam), w, lam) for w in np.linspace(best[1] * 0.998, best[1] * 1.002, 81)
+                         for lam in np.linspace(max(0.0, best[2] - 0.05), best[2] + 0.05, 21)])
+    return 2 * np.pi / best[1], best[2], P
+
+
 def gauge_x(name):
     """x (m) of a gauges.csv column named eta_m_at_x_<x>_m."""
     return float(name.split('_x_')[1].split('_m')[0])
