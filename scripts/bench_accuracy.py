@@ -24,18 +24,22 @@ Cases and their error (all in %; "error" is the absolute value, "signed" keeps t
                         run-up (runup.csv) against Synolakis' law R/d = 2.831 sqrt(cot beta) (H/d)^1.25 (see
                         scripts/runup_sweep.py). Resolution d/dx.
   runup_breaking        the same at H/d = 0.3 (breaks: the law holds below H/d = 0.045): R/d reported, no error.
-  sloshing_period       first sloshing mode's period: pending (no sloshing scene yet).
+  sloshing_period       free sloshing of the first mode in a closed tank L = 0.4 m, h = 0.2 m from a tilted surface
+                        (a = 0.01 m, as the slosh_free ctest) for 2.3 s: period of a damped sinusoid fitted to the
+                        gauge 0.02 m from the left wall against linear theory (scripts/sphout.py). Resolution h/dx.
 
 Option sets, every scheme option given explicitly on the command line (no options file is read): base = -sph_alpha
 0.01 -sph_beta 0 -sph_delta 0.1 -sph_delta_hydrostatic true -sph_kgc false -sph_hcoef 1.3 -sph_wall_rows 2 -sph_cfl
 0.3 -sph_visc_boundary 1 -sph_boundary_clamp false -sph_boundary_extrapolate false -sph_bcoef 200 -sph_max_density_dev 0.2; seed = base with alpha 0
 and delta 0 (the paper's scheme, density limit 0.3 as input/seed_scheme.opts); and one-at-a-time variations of
 base: alpha0, alpha0.1, delta0, kgc, extrap (-sph_boundary_extrapolate, as the shipped dam break), h2 (-sph_hcoef
-2), rows3, cfl0.2, cfl0.4.
+2), rows3, cfl0.2, cfl0.4, freeslip (-sph_visc_boundary 0: no viscosity between fluid and walls).
 
 Full form: four resolutions per case; base at 2 ranks on all four and at 1 rank on the coarser three, every other set
-at 2 ranks on the coarser three (run-up H/d = 0.02: on d/dx = 6 and 12 only); about two hours on an idle 2-core
-machine (--dry-run prints the run list and the estimate). --quick: two resolutions, fewer cases and sets, about 3
+at 2 ranks on the coarser three, except: piston, the coarser two; run-up at H/d = 0.02, only base and freeslip
+(freeslip at d/dx = 12 and 24: below, the run-up is under a spacing); breaking run-up, the sets on the coarser two
+and freeslip on all four. 189 runs, about 100 minutes on an idle 2-core machine by the model (--dry-run prints the
+run list and the estimate). --quick: two resolutions, fewer cases and sets, about 3
 minutes on an idle 2-core machine. One solver job at a time. Runs go to OUT/accuracy/<case>_<set>_r<res>_np<ranks>;
 --reuse analyses a run whose output is there (summary.json) instead of running it again (failed runs too), and with
 --only-finished the table and plots cover only what is done.
@@ -85,6 +89,7 @@ VARIATIONS = {
     'rows3': dict(sph_wall_rows=3),
     'cfl0.2': dict(sph_cfl=0.2),
     'cfl0.4': dict(sph_cfl=0.4),
+    'freeslip': dict(sph_visc_boundary=0),  # walls without viscosity: what run-up loses to them
 }
 SET_NAMES = list(VARIATIONS)
 
@@ -160,6 +165,12 @@ def case_piston(dx):
             p['tend'], p['L'] * D, D)
 
 
+def case_slosh(dx):
+    return (['-scene', 'slosh', '-tank_length', '0.4', '-tank_height', '0.4', '-tank_depth', '0.2', '-slosh_tilt', '0.01',
+             '-sph_dx', f'{dx:.8g}', '-sph_tfinal', '2.3', '-gauge_x', '0.02', '-measure_interval', '0.005',
+             '-output_interval', '0'], 2.3, 0.4 * 0.2, 0.2)
+
+
 def runup_args(r, dx):
     return (['-scene', 'flume', '-tank_length', f'{r["L"]:.6g}', '-tank_height', f'{r["top"] + D:.6g}',
              '-tank_depth', f'{D:g}', '-sph_dx', f'{dx:.8g}', '-beach_toe', f'{r["toe"]:.6g}', '-beach_cot', f'{r["cot"]:g}',
@@ -178,13 +189,16 @@ CASES = {
     'solitary': dict(build=case_solitary, length=D, res='d/dx', full=[5, 10, 20, 40], quick=[5, 10],
                      quick_sets=['base', 'alpha0', 'kgc'], metrics=['solitary_celerity', 'solitary_height']),
     'piston': dict(build=case_piston, length=D, res='d/dx', full=[5, 10, 20, 40], quick=[5, 10],
-                   quick_sets=['base', 'kgc', 'h2'], metrics=['piston_height']),
+                   quick_sets=['base', 'kgc', 'h2'], metrics=['piston_height'], var_levels=(0, 1)),
+    'slosh': dict(build=case_slosh, length=0.2, res='h/dx', full=[10, 20, 40, 80], quick=[10, 20],
+                  quick_sets=['base', 'kgc'], metrics=['sloshing_period'], var_levels=(0, 1), set_levels={'kgc': (0, 1, 2)}),
     # at d/dx = 3 the law's run-up is a third of a spacing, below what runup.csv reads for still water: no set but
     # base is run there
     'runup': dict(build=lambda dx: runup_args(RU_NB, dx), length=D, res='d/dx', full=[3, 6, 12, 24], quick=[3, 6],
-                  quick_sets=['base'], metrics=['runup_nonbreaking'], var_levels=(1, 2)),
+                  quick_sets=['base'], metrics=['runup_nonbreaking'], full_sets=['base', 'freeslip'],
+                  set_levels={'freeslip': (2, 3)}),
     'runup_break': dict(build=lambda dx: runup_args(RU_BR, dx), length=D, res='d/dx', full=[3, 6, 12, 24], quick=None,
-                        quick_sets=[], metrics=['runup_breaking']),
+                        quick_sets=[], metrics=['runup_breaking'], var_levels=(0, 1), set_levels={'freeslip': (0, 1, 2, 3)}),
 }
 METRICS = [m for c in CASES.values() for m in c['metrics']]
 
@@ -277,6 +291,16 @@ def an_piston(outdir, s):
     return {'piston_height': (Hm, Hth) + pct(Hm, Hth)}
 
 
+def an_slosh(outdir, s):
+    g = sphout.read_csv(os.path.join(outdir, 'gauges.csv'))
+    name = [n for n in g if n != 't_s'][0]
+    if not np.all(np.isfinite(g[name])):
+        raise ValueError('the surface left the gauge')
+    T, _, _ = sphout.damped_period(g['t_s'], g[name])
+    ref = sphout.sloshing_period_linear(0.4, s['parameters']['H'], G)
+    return {'sloshing_period': (T, ref, 100 * abs(T / ref - 1), 100 * (T / ref - 1))}
+
+
 def an_runup(geo, metric, report_only):
     def an(outdir, s):
         # the highest run-up once the crest has reached the toe; if it never exceeds what runup.csv reads for the still
@@ -300,7 +324,7 @@ def an_runup(geo, metric, report_only):
     return an
 
 
-ANALYSE = {'dambreak': an_dambreak, 'still': an_still, 'solitary': an_solitary, 'piston': an_piston,
+ANALYSE = {'slosh': an_slosh, 'dambreak': an_dambreak, 'still': an_still, 'solitary': an_solitary, 'piston': an_piston,
            'runup': an_runup(RU_NB, 'runup_nonbreaking', False), 'runup_break': an_runup(RU_BR, 'runup_breaking', True)}
 
 
@@ -315,17 +339,18 @@ def plan(a):
             continue
         if a.levels:
             ladder = ladder[:a.levels]
-        sets = c['quick_sets'] if a.quick else SET_NAMES
+        sets = c['quick_sets'] if a.quick else c.get('full_sets', SET_NAMES)
         if a.sets:
             sets = [s for s in a.sets.split(',') if a.sets_override or s in sets]
         for sname in sets:
             for i, res in enumerate(ladder):
                 ranks = [2, 1] if sname == 'base' else [2]
-                if not a.quick and i == len(c['full']) - 1:  # the finest: base at 2 ranks only
-                    if sname != 'base':
+                if not a.quick and i == len(c['full']) - 1:  # the finest: base (and sets asking for it) at 2 ranks only
+                    if sname != 'base' and i not in c.get('set_levels', {}).get(sname, ()):
                         continue
                     ranks = [2]
-                if not a.quick and sname != 'base' and i not in c.get('var_levels', (0, 1, 2)):
+                levels = c.get('set_levels', {}).get(sname, c.get('var_levels', (0, 1, 2)))
+                if not a.quick and sname != 'base' and i not in levels:
                     continue
                 if a.quick and cname == 'runup' and i == 1:
                     ranks = [2]
@@ -484,6 +509,7 @@ ap.add_argument('--sets-override', action='store_true', help='--sets replaces th
 ap.add_argument('--levels', type=int, default=0, help='only the N coarsest resolutions of each ladder')
 ap.add_argument('--ranks', default='1,2')
 ap.add_argument('--timeout-factor', type=float, default=8.0, help='a run is stopped after this times its estimate (at least 300 s)')
+ap.add_argument('--markdown', action='store_true', help='also write OUT/accuracy_<form>.md: the tables for the README')
 ap.add_argument('--tag', default='', help='name of the table and plots (default quick or full)')
 a = ap.parse_args()
 a.ranks = [int(v) for v in a.ranks.split(',')]
@@ -535,7 +561,6 @@ for i, r in enumerate(runs):
                     (f'{x["case"]} {x["value"]:.4g}' if x['value'] != '' else f'{x["case"]} {x["status"][:150]}') for x in rr)
           + (f' [{rr[0]["wall_s"]:.1f} s]' if rr[0]['wall_s'] != '' else ''), flush=True)
 elapsed = time.time() - t_start
-rows.append(dict((k, '') for k in rows[0]) | dict(case='sloshing_period', status='pending: no sloshing scene yet'))
 os.makedirs(a.out, exist_ok=True)
 csv = os.path.join(a.out, f'accuracy_{form}.csv')
 sphout.write_rows(csv, rows)
@@ -548,9 +573,6 @@ def f(v, fmt):
 print(f'\n{"case":24s} {"set":9s} {"res":>9s} {"fluid":>7s} {"steps":>7s} {"np":>2s} {"wall s":>7s} {"p-steps/s":>9s} '
       f'{"MB":>5s} {"value":>10s} {"error %":>8s}  status')
 for x in rows:
-    if x['case'] == 'sloshing_period':
-        print(f'{x["case"]:24s} {x["status"]}')
-        continue
     print(f'{x["case"]:24s} {x["option_set"]:9s} {x["resolution_name"]:>4s}={x["resolution"]:<4g} {x["fluid_particles"]:>7} '
           f'{x["steps"]:>7} {x["ranks"]:>2} {f(x["wall_s"], "7.1f")} {f(x["fluid_particle_steps_per_s"], "9.3g")} '
           f'{f(x["peak_rss_MB_largest_rank"], "5.0f")} {f(x["value"], "10.4g")} {f(x["error_pct"], "8.2f")}  {x["status"]}')
@@ -591,12 +613,58 @@ for m in METRICS:
             else:
                 out.append(f'{what}: none of the tried ones')
         print(f'  {m:24s} {lim:2d} %  ' + ';  '.join(out))
-print('  sloshing_period          pending (no sloshing scene yet)')
 failed = [x for x in rows if x['status'].startswith(('failed', 'timeout', 'no '))]
 if failed:
     print(f'\n{len({x["run"] for x in failed})} run(s) without a result:')
     for x in {x['run']: x for x in failed}.values():
         print(f'  {x["run"]}: {x["status"]}')
+
+# ---- markdown for the README: base at every resolution, the sets side by side, the cheapest per level ----
+if a.markdown:
+    md = []
+    md.append('| case | resolution | fluid particles | steps | error % (signed) | wall s, 2 ranks | wall s, 1 rank | M fluid particle-steps/s, 2 ranks | peak MB |')
+    md.append('| --- | --- | --- | --- | --- | --- | --- | --- | --- |')
+    for m in METRICS:
+        for res in sorted({x['resolution'] for x in rows if x['case'] == m and x['option_set'] == 'base'}):
+            r2 = [x for x in rows if x['case'] == m and x['option_set'] == 'base' and x['resolution'] == res and x['ranks'] == 2]
+            r1 = [x for x in rows if x['case'] == m and x['option_set'] == 'base' and x['resolution'] == res and x['ranks'] == 1]
+            if not r2:
+                continue
+            x = r2[0]
+            if x['status'].startswith('ok') and x['signed_pct'] != '':
+                err = f'{x["error_pct"]:.2f} ({x["signed_pct"]:+.2f})'
+            elif x['value'] != '':
+                err = f'R/d {x["value"]:.3f} (report only)'
+            else:
+                err = x['status'][:60]
+            md.append(f'| {m} | {x["resolution_name"]} {res:g} | {x["fluid_particles"]} | {x["steps"]} | {err} | '
+                      f'{f(x["wall_s"], ".1f")} | {f(r1[0]["wall_s"], ".1f") if r1 else "-"} | '
+                      f'{f(x["fluid_particle_steps_per_s"] / 1e6 if x["fluid_particle_steps_per_s"] != "" else "", ".2f")} | '
+                      f'{f(x["peak_rss_MB_largest_rank"], ".0f")} |')
+    md.append('')
+    md.append('Option sets at 2 ranks, error % (wall s); "-" not run, "fail" stopped by the health check:')
+    md.append('')
+    md.append('| case | resolution | ' + ' | '.join(SET_NAMES) + ' |')
+    md.append('| --- | --- | ' + ' | '.join('---' for _ in SET_NAMES) + ' |')
+    for m in METRICS:
+        for res in sorted({x['resolution'] for x in rows if x['case'] == m and x['option_set'] != 'base'}):
+            cells = []
+            for sname in SET_NAMES:
+                sel = [x for x in rows if x['case'] == m and x['option_set'] == sname and x['resolution'] == res and x['ranks'] == 2]
+                if not sel:
+                    cells.append('-')
+                elif sel[0]['status'].startswith('failed'):
+                    cells.append('fail')
+                elif sel[0]['error_pct'] != '':
+                    cells.append(f'{sel[0]["error_pct"]:.2f} ({sel[0]["wall_s"]:.0f})')
+                elif sel[0]['value'] != '':
+                    cells.append(f'R/d {sel[0]["value"]:.3f} ({sel[0]["wall_s"]:.0f})')
+                else:
+                    cells.append(sel[0]['status'][:20])
+            md.append(f'| {m} | {CASES[[k for k, c in CASES.items() if m in c["metrics"]][0]]["res"]} {res:g} | ' + ' | '.join(cells) + ' |')
+    mdp = os.path.join(a.out, f'accuracy_{form}.md')
+    open(mdp, 'w').write('\n'.join(md) + '\n')
+    print(f'wrote {mdp}')
 
 # ---- the plots ----
 try:

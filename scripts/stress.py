@@ -23,14 +23,15 @@ the wave scenes' settings (-sph_alpha 0.01 -sph_delta 0.1, walls by continuity) 
    margin of 1.6-2 (see the constants below). They are for dx 0.01:
    the spurious speed grows with resolution (2.9 % at dx 0.02, 5.7 % at dx 0.005, where the drift is 1.2e-3 and
    20 000 steps take 400 s of wall on 2 busy cores, too long for the full form's budget).
-2. Violent cases, one row each per set in dambreak.csv: a tall dam break (column 0.1 m wide and 0.4 m high in a tank 0.4 m long and 0.5 m high, open
+2. Violent cases, one row each per set in violent.csv: a tall dam break (column 0.1 m wide and 0.4 m high in a tank 0.4 m long and 0.5 m high, open
    at the top, dx 0.005) hitting the far wall, run to 1 s (--quick: 0.5 s). Bounded: it must end normally (exit 0,
    no "failure", leaked 0) at the set's -sph_max_density_dev (0.2; the seed's file: 0.3). A run that fails it is run
    again with -sph_max_density_dev RERUN_DENSITY_DEV to show whether it then completes (reported, not bounded).
    And a high drop: a column 0.1 x 0.1 m whose base starts 0.3 m above the bed (-dambreak_drop; laid at rest
    density, as a falling column carries no pressure; c0 from the fall's height), in the same open tank, to the same
-   time, with the same bound. Near-resonant sloshing needs the sloshing scene (issue 14): the script says it is
-   pending and runs nothing for it.
+   time, with the same bound. And near-resonant sloshing: the closed tank of the slosh_free ctest (0.4 m, depth
+   0.2 m) surged with A = 0.01 m at its first mode's linear period (ramp one period), dx 0.005 (--quick 0.01) to
+   6 s (--quick 3 s): the surface climbs the walls and hits the roof; the same bound.
 3. CFL sweep of the dam break (input/dambreak.opts, -sph_dx 0.003, to the file's 0.2 s), -sph_cfl 0.1 to 1.0
    (--quick: 0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0; full: steps of 0.05): completed or the failure's step, time and
    cause, max |v| and max |rho/rho0 - 1| over the diagnostics rows (every 1 ms, and the state that failed),
@@ -39,7 +40,7 @@ the wave scenes' settings (-sph_alpha 0.01 -sph_delta 0.1, walls by continuity) 
    largest for which it and every smaller CFL of the sweep are stable. Bounded: the default CFL 0.3 completes with
    nothing leaked (its front is reported: the seed's scheme's front scatters by about 2 % between CFLs).
 
-Writes <out>/still.csv (one row per option set), still_series.csv (every diagnostics row), dambreak.csv, cfl.csv
+Writes <out>/still.csv (one row per option set), still_series.csv (every diagnostics row), violent.csv, cfl.csv
 and stress.png (CFL sweep: max density deviation and max speed against CFL, failures marked; still water:
 spurious speed and energy drift against step), prints tables with the wall time next to every figure and
 "N passed, M failed"; exits 1 if a bounded check failed. Runs one solver job at a time.
@@ -279,9 +280,16 @@ print(f'\n== 2b. High drop: column 0.1 x 0.1 m, its base 0.3 m above the bed (im
 violent('drop_column', ['-scene', 'dambreak', '-dambreak_width', '0.1', '-dambreak_height', '0.1', '-dambreak_drop', '0.3',
                         '-tank_length', '0.4', '-tank_height', '0.5', '-sph_dx', '0.005', '-sph_tfinal', f'{t_db:g}',
                         '-output_interval', '0', '-output_diag_interval', '0.002'], None, t_db)
+T1 = sphout.sloshing_period_linear(0.4, 0.2)
+t_sl = 3.0 if a.quick else 6.0
+dx_sl = 0.01 if a.quick else 0.005
+print(f'\n== 2c. Near-resonant sloshing: closed tank 0.4 x 0.4 m, depth 0.2 m, surge A = 0.01 m at the first mode\'s '
+      f'period {T1:.4f} s (ramp one period), dx {dx_sl:g} m, to t = {t_sl:g} s ==', flush=True)
+violent('slosh_resonant', ['-scene', 'slosh', '-tank_length', '0.4', '-tank_height', '0.4', '-tank_depth', '0.2',
+                           '-slosh_amplitude', '0.01', '-slosh_period', f'{T1:.6g}', '-sph_dx', f'{dx_sl:g}',
+                           '-sph_tfinal', f'{t_sl:g}', '-output_interval', '0', '-output_diag_interval', '0.01'], None, t_sl)
 if db_rows:
-    sphout.write_rows(os.path.join(a.out, 'dambreak.csv'), db_rows)
-print('near-resonant sloshing: pending on a sloshing-tank scene (issue 14); not run', flush=True)
+    sphout.write_rows(os.path.join(a.out, 'violent.csv'), db_rows)
 
 # ---------------------------------------------------------------- 3. CFL sweep of the dam break
 cfls = [0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0] if a.quick else [round(0.1 + 0.05 * k, 2) for k in range(19)]
@@ -389,7 +397,7 @@ except ImportError:
 
 npass = sum(1 for c in checks if c[1])
 nfail = len(checks) - npass
-print(f'\nwrote {a.out}/still.csv, still_series.csv, dambreak.csv, cfl.csv, stress.png; {time.time() - T_START:.0f} s wall in all')
+print(f'\nwrote {a.out}/still.csv, still_series.csv, violent.csv, cfl.csv, stress.png; {time.time() - T_START:.0f} s wall in all')
 for c in checks:
     if not c[1]:
         print(f'failed: {c[0]}: {c[2]}')
