@@ -29,6 +29,8 @@ typedef struct {
      within 2h and of the owned particles (the load imbalance) */
   PetscInt64     candidates, within;
   PetscReal      imbalance_pairs, imbalance_particles;
+  PetscInt64     ghosts, ghosts_max;  /* ghost copies received, all ranks and the largest rank */
+  PetscInt       ghost_record;        /* bytes per ghost in the halo messages */
 } RunSummary;
 
 /* Creates -output_dir and starts diagnostics.csv (collective). */

@@ -67,6 +67,8 @@ typedef struct Scene {
 PetscErrorCode SceneCreateFromOptions(MPI_Comm comm, const SPHParams *par, Scene *scene);
 PetscErrorCode SceneDestroy(Scene *scene);
 
+/* A scene's own CSV in -output_dir, opened with its header line on first use (*f NULL) by the calling rank. */
+PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *header, FILE **f);
 /* Adds a body (name shown in forces.csv) and returns its index. */
 PetscErrorCode SceneAddBody(MPI_Comm comm, Scene *scene, const char *name, PetscBool moving, PetscInt *body);
 /* The position and velocity the motion gives a particle laid at xb. */

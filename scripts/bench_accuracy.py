@@ -672,7 +672,7 @@ try:
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     import matplotlib.ticker
-    colours = dict(zip(SET_NAMES, plt.rcParams['axes.prop_cycle'].by_key()['color'] * 2))
+    colours = dict(zip(SET_NAMES, [plt.cm.tab20(k / 20.0) for k in (0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 1, 3, 5, 7)]))
     panels = [m for m in METRICS if any(x['case'] == m and x['status'].startswith('ok') for x in rows)]
     for kind in ('work_precision', 'convergence'):
         n = len(panels)
@@ -702,8 +702,8 @@ try:
             if key == 'error_pct':
                 for lim in (5, 10):
                     ax.axhline(lim, color='0.8', lw=0.8)
-            ax.set_xscale('log'); ax.set_yscale('log')
-            for axis in (ax.xaxis, ax.yaxis):
+            ax.set_xscale('log'); ax.set_yscale('linear' if key == 'value' else 'log')
+            for axis in (ax.xaxis, ax.yaxis) if key != 'value' else (ax.xaxis,):
                 axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
                 axis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f'{v:g}'))
             if kind == 'convergence':

@@ -46,7 +46,7 @@ spurious speed and energy drift against step), prints tables with the wall time 
 "N passed, M failed"; exits 1 if a bounded check failed. Runs one solver job at a time.
 
   scripts/stress.py [--quick] [--np 2] [--out bench/stress] [--bin build/sphwave] [--sets seed,waves]
-      [--still-dx 0.01] [--reuse]
+      [--still-dx 0.01] [--parts still,violent,cfl] [--reuse]
 """
 import argparse
 import math
@@ -81,6 +81,7 @@ ap.add_argument('--still-dx', type=float, default=0.01, help='particle spacing o
 ap.add_argument('--out', default=os.path.join(ROOT, 'bench', 'stress'))
 ap.add_argument('--bin', default=os.path.join(ROOT, 'build', 'sphwave'), help='the sphwave binary')
 ap.add_argument('--sets', default='seed,waves,dambreak', help='option sets to run: ' + ', '.join(f'{k} ({" ".join(v)})' for k, v in OPTION_SETS.items()))
+ap.add_argument('--parts', default='still,violent,cfl', help='which parts to run: still, violent, cfl')
 ap.add_argument('--reuse', action='store_true', help='analyse the output of finished runs (summary.json present) again')
 a = ap.parse_args()
 sets = [s for s in a.sets.split(',') if s]
@@ -176,7 +177,7 @@ dt_est = 0.3 * 1.3 * dx_still / math.sqrt(200 * 9.81 * H_est)  # Monaghan's acou
 diag_every = max(100, nsteps // 100)  # steps between diagnostics rows
 print(f'== 1. Still water: input/still.opts, dx {dx_still:g} m, {nsteps} steps, diagnostics every ~{diag_every} steps ==', flush=True)
 still_rows, series = [], []
-for name in sets:
+for name in (sets if 'still' in a.parts else []):
     r = run(f'still_{name}_dx{dx_still:g}_n{nsteps}',
             ['-options_file', os.path.join(ROOT, 'input', 'still.opts'), '-sph_dx', f'{dx_still:g}'] + OPTION_SETS[name]
             + ['-sph_max_steps', str(nsteps), '-sph_tfinal', '1e6', '-output_interval', '0',
@@ -233,7 +234,7 @@ db_rows = []
 def violent(case, base_args, wall_x, t_end):
     """Runs one violent case for every option set (again at RERUN_DENSITY_DEV after a density failure) and bounds
     that it ends normally with nothing leaked at the set's own density limit."""
-    for name in sets:
+    for name in (sets if 'violent' in a.parts else []):
         for limit in (None, RERUN_DENSITY_DEV):  # None: the set's own limit
             extra = [] if limit is None else ['-sph_max_density_dev', f'{limit:g}']
             r = run(f'{case}_{name}_t{t_end:g}' + ('' if limit is None else f'_dev{limit:g}'), base_args + OPTION_SETS[name] + extra)
@@ -295,7 +296,7 @@ if db_rows:
 cfls = [0.1, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0] if a.quick else [round(0.1 + 0.05 * k, 2) for k in range(19)]
 print(f'\n== 3. CFL sweep: input/dambreak.opts -sph_dx 0.003, to the file\'s 0.2 s, CFL {", ".join(f"{c:g}" for c in cfls)} ==', flush=True)
 cfl_rows = []
-for name in sets:
+for name in (sets if 'cfl' in a.parts else []):
     ref = None
     print(f'{name} ({" ".join(OPTION_SETS[name])}):', flush=True)
     print(f'   {"CFL":>5} {"result":<96} {"max|v|":>7} {"max dev":>8} {"leak":>4} {"steps":>6} {"front/ref-1":>11} {"wall":>7}', flush=True)

@@ -44,13 +44,17 @@ static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscReal *next
 /* Pairs and particles per rank on the last cell list: the benchmarks' candidate ratio and load imbalance. */
 static PetscErrorCode WorkStats(Sim *sim, RunSummary *sum)
 {
-  PetscInt64 loc[3], tot[3], mx[3];
+  PetscInt64 loc[4], tot[4], mx[4];
 
   PetscFunctionBeginUser;
   SPHPairCounts(&sim->cl, sim->par.h, &loc[0], &loc[1]);
   loc[2] = sim->cl.nowned;
-  PetscCallMPI(MPI_Allreduce(loc, tot, 3, MPIU_INT64, MPI_SUM, sim->comm));
-  PetscCallMPI(MPI_Allreduce(loc, mx, 3, MPIU_INT64, MPI_MAX, sim->comm));
+  loc[3] = sim->halo.nghost;
+  PetscCallMPI(MPI_Allreduce(loc, tot, 4, MPIU_INT64, MPI_SUM, sim->comm));
+  PetscCallMPI(MPI_Allreduce(loc, mx, 4, MPIU_INT64, MPI_MAX, sim->comm));
+  sum->ghosts       = tot[3];
+  sum->ghosts_max   = mx[3];
+  sum->ghost_record = (PetscInt)sim->halo.recsize;
   sum->candidates          = tot[0];
   sum->within              = tot[1];
   sum->imbalance_pairs     = tot[1] > 0 ? (PetscReal)mx[1] * sim->size / (PetscReal)tot[1] : 1.0;
@@ -96,7 +100,7 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->nrebalance, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL, 0, 0, 1, 1};
+  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->nrebalance, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL, 0, 0, 1, 1, 0, 0, 0};
   PetscCall(WorkStats(sim, &sum));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
     char      msg[1024];

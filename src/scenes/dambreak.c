@@ -42,13 +42,7 @@ static PetscErrorCode DamBreakMonitor(Scene *scene, const SPHParams *par, const 
   PetscCallMPI(MPI_Comm_rank(P->comm, &rank));
   xf += 0.5 * par->dx;
   if (rank == 0) {
-    if (!c->front) {
-      char path[PETSC_MAX_PATH_LEN];
-      PetscCall(PetscSNPrintf(path, sizeof(path), "%s/front.csv", par->output_dir));
-      c->front = fopen(path, "w");
-      PetscCheck(c->front, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
-      fprintf(c->front, "t,x_front,T,Z\n");
-    }
+    PetscCall(SceneOpenCSV(par, "front.csv", "t,x_front,T,Z", &c->front));
     fprintf(c->front, "%.8e,%.8e,%.6f,%.6f\n", (double)t, (double)xf, (double)(t * PetscSqrtReal(2.0 * par->g / c->a)), (double)(xf / c->a));
     fflush(c->front);
   }

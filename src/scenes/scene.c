@@ -77,6 +77,19 @@ PetscErrorCode SceneDestroy(Scene *scene)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *header, FILE **f)
+{
+  char path[PETSC_MAX_PATH_LEN];
+
+  PetscFunctionBeginUser;
+  if (*f) PetscFunctionReturn(0);
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", par->output_dir, name));
+  *f = fopen(path, "w");
+  PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
+  fprintf(*f, "%s\n", header);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SceneAddBody(MPI_Comm comm, Scene *scene, const char *name, PetscBool moving, PetscInt *body)
 {
   PetscFunctionBeginUser;

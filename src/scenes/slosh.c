@@ -88,13 +88,7 @@ static PetscErrorCode SloshMonitor(Scene *scene, const SPHParams *par, const Par
   (void)final;
   PetscCallMPI(MPI_Comm_rank(P->comm, &rank));
   if (rank) PetscFunctionReturn(0);
-  if (!c->motion) {
-    char path[PETSC_MAX_PATH_LEN];
-    PetscCall(PetscSNPrintf(path, sizeof(path), "%s/slosh_motion.csv", par->output_dir));
-    c->motion = fopen(path, "w");
-    PetscCheck(c->motion, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
-    fprintf(c->motion, "t,X,V,A\n");
-  }
+  PetscCall(SceneOpenCSV(par, "slosh_motion.csv", "t,X,V,A", &c->motion));
   SloshMotion(c, t, &X, &V, &A);
   fprintf(c->motion, "%.8e,%.8e,%.8e,%.8e\n", (double)t, (double)X, (double)V, (double)A);
   fflush(c->motion);
