@@ -75,7 +75,7 @@ FRONT_TOL = 0.01         # CFL sweep: front within 1 % of the CFL 0.1 run
 RERUN_DENSITY_DEV = 0.5  # the violent case's rerun after a density failure
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-ap.add_argument('--quick', action='store_true', help='fewer steps, a coarser still tank, 0.5 s of dam break, 7 CFLs (under 3 min on 2 cores)')
+ap.add_argument('--quick', action='store_true', help='fewer steps, a coarser still tank, 0.5 s of dam break, 7 CFLs (about 4 min on 2 cores)')
 ap.add_argument('--np', type=int, default=2)
 ap.add_argument('--still-dx', type=float, default=0.01, help='particle spacing of the still-water tank, m (the bounds are for 0.01)')
 ap.add_argument('--out', default=os.path.join(ROOT, 'bench', 'stress'))
