@@ -42,7 +42,6 @@ typedef struct Sim {
   PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
-  PetscReal   imbalance;          /* max/mean of the ranks' work at the last migration */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
 } Sim;
 

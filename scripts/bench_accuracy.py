@@ -297,7 +297,7 @@ def an_slosh(outdir, s):
     if not np.all(np.isfinite(g[name])):
         raise ValueError('the surface left the gauge')
     T, _, _ = sphout.damped_period(g['t_s'], g[name])
-    ref = sphout.sloshing_period_linear(0.4, s['parameters']['H'], G)
+    ref = sphout.sloshing_period_linear(sphout.tank_length(s, sphout.run_options(outdir)), s['parameters']['H'], G)
     return {'sloshing_period': (T, ref, 100 * abs(T / ref - 1), 100 * (T / ref - 1))}
 
 

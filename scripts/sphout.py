@@ -85,7 +85,7 @@ def still_depth(s):
 def tank_length(s, opts, cli=None):
     """Interior tank length as the solver makes it: -tank_length (default per scene, src/scenes/*.c) rounded to a
     multiple of -sph_dx, half away from zero as C's round()."""
-    defaults = {'flume': 4.0, 'still': 0.8, 'dambreak': 8.0 * option(opts, 'dambreak_width', float, 0.05715)}
+    defaults = {'flume': 4.0, 'still': 0.8, 'slosh': 1.73, 'dambreak': 8.0 * option(opts, 'dambreak_width', float, 0.05715)}
     L = option(opts, 'tank_length', float, defaults.get(s.get('scene')))
     if L is None:
         missing('-tank_length', cli)

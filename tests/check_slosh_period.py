@@ -3,8 +3,8 @@
 gauge (gauges.csv), from a damped sinusoid c + exp(-lambda t) (p cos(omega t) + q sin(omega t)) fitted to the whole
 record by least squares (omega and lambda by search, the rest linear; the periods between downward zero crossings
 are printed too), against linear theory
-omega^2 = g k tanh(k h), k = pi / L (L, h: -tank_length, -tank_depth as the run rounded them, from summary.json's
-options and parameters). Passes if the mean period is within --tol (a fraction) and the surface never left the
+omega^2 = g k tanh(k h), k = pi / L (L, h: -tank_length, -tank_depth as the solver rounded them, sphout.tank_length
+and summary.json's H). Passes if the mean period is within --tol (a fraction) and the surface never left the
 gauge's reach; prints the amplitude of each half-cycle too (its decay is the scheme's damping).
 Usage: PYTHONPATH=scripts tests/check_slosh_period.py OUTDIR [--tol 0.02]"""
 import argparse
@@ -23,7 +23,7 @@ s = sphout.summary(a.outdir)
 opts = sphout.run_options(a.outdir)
 par = s['parameters']
 dx, g = par['dx'], par['g']
-L = max(1.0, round(sphout.option(opts, 'tank_length', default=1.73) / dx)) * dx
+L = sphout.tank_length(s, opts)
 h = par['H']
 T = sphout.sloshing_period_linear(L, h, g)
 d = sphout.read_csv(os.path.join(a.outdir, 'gauges.csv'))

@@ -48,10 +48,11 @@ static PetscErrorCode Rebalance(Sim *sim)
   PetscReal   *hist;
   Decomp      *dec = &sim->dec;
   PetscBool    migrated;
+  PetscReal    imbalance;
 
   PetscFunctionBeginUser;
-  PetscCall(Imbalance(sim, &sim->imbalance));
-  if (sim->par.rebalance <= 0 || sim->imbalance <= PetscMax(sim->par.rebalance, 1.1 * sim->imbalance_cut)) PetscFunctionReturn(0);
+  PetscCall(Imbalance(sim, &imbalance));
+  if (sim->par.rebalance <= 0 || imbalance <= PetscMax(sim->par.rebalance, 1.1 * sim->imbalance_cut)) PetscFunctionReturn(0);
   PetscCall(SimGetParticles(sim, &P));
   PetscCall(PetscCalloc1(dec->M + dec->N, &hist));
   for (PetscInt p = 0; p < P.n; p++) {
@@ -69,7 +70,6 @@ static PetscErrorCode Rebalance(Sim *sim)
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, dec, sim->vmax_prev, sim->step, sim->t, &migrated));
   sim->nrebalance++;
   PetscCall(Imbalance(sim, &sim->imbalance_cut));
-  sim->imbalance = sim->imbalance_cut;
   PetscFunctionReturn(0);
 }
 
