@@ -25,6 +25,7 @@ add_library(sphcore STATIC
   src/particles/particles.c
   src/physics/params.c
   src/physics/rates.c
+  src/physics/series.c
   src/parallel/decomp.c
   src/parallel/migrate.c
   src/parallel/halo.c

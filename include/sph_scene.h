@@ -5,6 +5,8 @@
 #include "sph_particles.h"
 #include "sph_params.h"
 #include "sph_damping.h"
+#include "sph_frame.h"
+#include "sph_series.h"
 
 #define SPH_MAX_BODIES 16
 
@@ -41,6 +43,12 @@ typedef struct Scene {
   PetscErrorCode (*lay)(struct Scene *, const SPHParams *, ParticleSink *);
   /* body force per unit mass at time t (gravity, or a moving frame's apparent gravity) */
   PetscErrorCode (*body_force)(struct Scene *, const SPHParams *, PetscReal t, PetscReal f[2]);
+  /* optional: a turning frame (roll): its state at time t; every fluid particle then also feels the Euler,
+     centrifugal and Coriolis terms of sph_frame_inertial (NULL: none, and no work) */
+  PetscErrorCode (*frame)(struct Scene *, const SPHParams *, PetscReal t, SPHFrameState *state);
+  /* optional: the displacement at time t of a tank that moves in the laboratory, which carries its gauges and
+     probes with it (NULL: they stay where they are) */
+  void (*carry)(const struct Scene *, PetscReal t, PetscReal d[2]);
   /* optional: called at every diagnostics time with the owned particles, collective (e.g. the dam-break front) */
   PetscErrorCode (*monitor)(struct Scene *, const SPHParams *, const ParticleView *, PetscReal t, PetscBool final);
   PetscErrorCode (*destroy)(struct Scene *);
@@ -69,6 +77,9 @@ PetscErrorCode SceneDestroy(Scene *scene);
 
 /* A scene's own CSV in -output_dir, opened with its header line on first use (*f NULL) by the calling rank. */
 PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *header, FILE **f);
+/* Reads a prescribed motion from a CSV file of rows "time (s), value" (a header line and # comments are skipped),
+   values times scale, into a spline; option names the option in error messages (src/scenes/motionfile.c). */
+PetscErrorCode SceneLoadMotion(MPI_Comm comm, const char *option, const char *path, PetscReal scale, SPHSeries *s);
 /* Adds a body (name shown in forces.csv) and returns its index. */
 PetscErrorCode SceneAddBody(MPI_Comm comm, Scene *scene, const char *name, PetscBool moving, PetscInt *body);
 /* The position and velocity the motion gives a particle laid at xb. */

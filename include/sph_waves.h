@@ -33,12 +33,21 @@ static inline double sph_solitary_position(double H, double d, double xs)
   }
   return X;
 }
-/* Velocity at (x, y) above the bed: depth-uniform u = c eta/(d + eta) and, by continuity, w = -y du/dx. */
+/* Velocity at (x, y) above the bed: depth-uniform u = c eta/(d + eta), the flux of a wave of permanent form,
+   and, by continuity, w = -y du/dx. */
 static inline void sph_solitary_velocity(double H, double d, double g, double x, double y, double *u, double *w)
 {
   const double c = sph_solitary_c(H, d, g), eta = sph_solitary_eta(H, d, x), D = d + eta;
   *u = c * eta / D;
   *w = -y * c * d / (D * D) * sph_solitary_deta(H, d, x);
+}
+
+/* The first-order relation u = c eta/d instead (more speed at the crest: (d + H)/d times), w = -y du/dx. */
+static inline void sph_solitary_velocity_linear(double H, double d, double g, double x, double y, double *u, double *w)
+{
+  const double c = sph_solitary_c(H, d, g);
+  *u = c * sph_solitary_eta(H, d, x) / d;
+  *w = -y * c / d * sph_solitary_deta(H, d, x);
 }
 
 /* ---- linear waves ---- */

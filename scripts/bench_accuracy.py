@@ -342,6 +342,12 @@ def plan(a):
         sets = c['quick_sets'] if a.quick else c.get('full_sets', SET_NAMES)
         if a.sets:
             sets = [s for s in a.sets.split(',') if a.sets_override or s in sets]
+        if a.ladder:  # resolutions beyond the form's: every chosen set at each, at 2 ranks
+            for sname in sets:
+                for res in a.ladder:
+                    if 2 in a.ranks:
+                        runs.append(dict(case=cname, set=sname, res=res, ranks=2))
+            continue
         for sname in sets:
             for i, res in enumerate(ladder):
                 ranks = [2, 1] if sname == 'base' else [2]
@@ -508,11 +514,14 @@ ap.add_argument('--sets', default='', help=f'comma-separated subset of {",".join
 ap.add_argument('--sets-override', action='store_true', help='--sets replaces the form\'s sets instead of filtering them')
 ap.add_argument('--levels', type=int, default=0, help='only the N coarsest resolutions of each ladder')
 ap.add_argument('--ranks', default='1,2')
+ap.add_argument('--ladder', default='', help='comma-separated resolutions replacing each chosen case\'s ladder '
+                '(every chosen set at each, 2 ranks; e.g. --cases runup_break --sets base,freeslip --ladder 48)')
 ap.add_argument('--timeout-factor', type=float, default=8.0, help='a run is stopped after this times its estimate (at least 300 s)')
 ap.add_argument('--markdown', action='store_true', help='also write OUT/accuracy_<form>.md: the tables for the README')
 ap.add_argument('--tag', default='', help='name of the table and plots (default quick or full)')
 a = ap.parse_args()
 a.ranks = [int(v) for v in a.ranks.split(',')]
+a.ladder = [float(v) for v in a.ladder.split(',')] if a.ladder else []
 a.bin = os.path.abspath(a.bin)
 form = a.tag or ('quick' if a.quick else 'full')
 

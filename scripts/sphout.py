@@ -186,6 +186,95 @@ def damped_period(t, eta):
     return 2 * np.pi / best[1], best[2], P
 
 
+def crests_and_troughs(t_ref, eta_ref, t, eta, floor=0.25):
+    """Each crest and trough of a reference record (the extreme between two of its zero crossings) against the
+    computed record's extreme over the same interval, for the extremes at least floor times the record's largest
+    in size (smaller ones make relative errors of noise). Returns rows (kind, t of the reference extreme, reference,
+    computed, error in % of the reference: positive when the computed extreme is larger in size)."""
+    zc = [0] + [i for i in range(1, len(eta_ref)) if (eta_ref[i - 1] > 0) != (eta_ref[i] > 0)] + [len(eta_ref)]
+    big = np.max(np.abs(eta_ref))
+    rows = []
+    for a, b in zip(zc[:-1], zc[1:]):
+        seg = eta_ref[a:b]
+        if len(seg) == 0:
+            continue
+        crest = seg.mean() > 0
+        k = a + int(np.argmax(seg) if crest else np.argmin(seg))
+        if abs(eta_ref[k]) < floor * big:
+            continue
+        lo = t_ref[a - 1] if a > 0 else t_ref[0]
+        hi = t_ref[b] if b < len(t_ref) else t_ref[-1]
+        m = (t >= lo) & (t <= hi)
+        if not m.any():
+            continue
+        c = float(np.max(eta[m]) if crest else np.min(eta[m]))
+        rows.append(dict(kind='crest' if crest else 'trough', t=float(t_ref[k]), reference=float(eta_ref[k]), computed=c,
+                         error_pct=100.0 * (abs(c) - abs(eta_ref[k])) / abs(eta_ref[k])))
+    return rows
+
+
+def rebound_ratio(t, y_min, vy):
+    """Rebound of a dropped block (drop.csv): contact is the first low point of its lowest particle; the block's
+    mean vertical velocity there, -v_in, and its largest mean upward velocity v_out within one fall time
+    (t_contact - t_0) after contact, where an elastic bounce is at its apex and before a splash up the side walls,
+    give the restitution e = max(v_out, 0) / v_in and the rebound height ratio e^2 (1: an elastic bounce, 0: the
+    block spreads as a fluid). Returns (ratio, e, t_contact)."""
+    up = np.nonzero(np.diff(y_min) > 0)[0]
+    k = int(up[0]) if len(up) else len(t) - 1
+    vin = -float(np.min(vy[:k + 1]))
+    w = (t >= t[k]) & (t <= t[k] + 1.05 * (t[k] - t[0]))
+    e = max(float(np.max(vy[w])), 0.0) / vin if vin > 0 else float('nan')
+    return e * e, e, float(t[k])
+
+
+def fluid_fraction(x, y, dx, h, xlo, xhi, ylo, yhi):
+    """The kernel-summed fraction sum_j dx^2 W(|r - r_j|, h) of the particles (x, y) (fluid and solid together, so a
+    wall counts as filled) on a grid of spacing dx/2 over [xlo, xhi] x [ylo, yhi], as the gauges sum it. Returns
+    (grid x, grid y, fraction[iy, ix])."""
+    g = 0.5 * dx
+    pad = int(np.ceil(2 * h / g)) + 1
+    gx = np.arange(xlo - pad * g, xhi + (pad + 1) * g, g)
+    gy = np.arange(ylo - pad * g, yhi + (pad + 1) * g, g)
+    counts, _, _ = np.histogram2d(y, x, bins=[np.append(gy - 0.5 * g, gy[-1] + 0.5 * g), np.append(gx - 0.5 * g, gx[-1] + 0.5 * g)])
+    ky, kx = np.meshgrid(np.arange(-pad, pad + 1) * g, np.arange(-pad, pad + 1) * g, indexing='ij')
+    q = np.sqrt(kx ** 2 + ky ** 2) / h
+    w = np.where(q < 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0)) * 10 / (7 * np.pi * h * h)
+    shape = (counts.shape[0] + w.shape[0], counts.shape[1] + w.shape[1])
+    phi = np.fft.irfft2(np.fft.rfft2(counts, shape) * np.fft.rfft2(w, shape), shape)[pad:pad + counts.shape[0], pad:pad + counts.shape[1]]
+    inner = (slice(pad, len(gy) - pad), slice(pad, len(gx) - pad))
+    return gx[inner[1]], gy[inner[0]], dx * dx * phi[inner]
+
+
+def stretches(full):
+    """Runs of True in a boolean column, as (first, last) index pairs from the bottom up."""
+    edges = np.nonzero(np.diff(full.astype(int)))[0]  # full[k] != full[k + 1]
+    starts = ([0] if full[0] else []) + [k + 1 for k in edges if not full[k]]
+    ends = [k for k in edges if full[k]] + ([len(full) - 1] if full[-1] else [])
+    return list(zip(starts, ends))
+
+
+def cavities(x, y, dx, h, xlo, xhi, ylo, yhi, min_layers=3, min_gap=1.5, grid=None):
+    """Air under fluid (an overturning jet, a jet off an obstacle): on every vertical of the fluid fraction's grid
+    (fluid_fraction of the particles (x, y), fluid and solid, at 1/2; or grid = its result), the filled stretches;
+    a vertical has a cavity where its top stretch is at least min_layers dx thick and the air under it at least
+    min_gap dx tall with more fluid or a solid below (the line crosses the free surface three times, or twice above
+    a dry solid). Returns one dict per such vertical (dx/2 apart): its index i in the grid, x, bottom and top of
+    that air, thickness of the fluid over it (m)."""
+    gx, gy, phi = grid if grid is not None else fluid_fraction(x, y, dx, h, xlo, xhi, ylo, yhi)
+    out = []
+    for i, xc in enumerate(gx):
+        st = stretches(phi[:, i] >= 0.5)
+        if len(st) < 2:
+            continue
+        (_, below), (top0, top1) = st[-2], st[-1]
+        thick = gy[top1] - gy[top0] + 0.5 * dx
+        gap = gy[top0] - gy[below] - 0.5 * dx
+        if thick >= min_layers * dx and gap >= min_gap * dx:
+            out.append(dict(i=i, x=float(xc), bottom=float(gy[below] + 0.25 * dx), top=float(gy[top0] - 0.25 * dx),
+                            thick=float(thick)))
+    return out
+
+
 def gauge_x(name):
     """x (m) of a gauges.csv column named eta_m_at_x_<x>_m."""
     return float(name.split('_x_')[1].split('_m')[0])

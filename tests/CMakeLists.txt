@@ -14,6 +14,12 @@ target_link_libraries(test_physics PRIVATE PkgConfig::CHECK m)
 add_test(NAME physics COMMAND test_physics)
 set_tests_properties(physics PROPERTIES LABELS quick TIMEOUT 60 ENVIRONMENT "CK_FORK=no")
 
+add_executable(test_motion test_motion.c ${PROJECT_SOURCE_DIR}/src/physics/series.c)
+target_include_directories(test_motion PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(test_motion PRIVATE PkgConfig::CHECK m)
+add_test(NAME motion COMMAND test_motion)
+set_tests_properties(motion PROPERTIES LABELS quick TIMEOUT 60 ENVIRONMENT "CK_FORK=no")
+
 add_executable(test_waves test_waves.c)
 target_include_directories(test_waves PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(test_waves PRIVATE SPH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -224,3 +230,40 @@ add_test(NAME slosh_free_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
 add_test(NAME slosh_free_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slosh_period.py ${RUNDIR}/slosh_free --tol 0.02)
 set_tests_properties(slosh_free_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP slosh_free TIMEOUT 300)
 set_tests_properties(slosh_free_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_free TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Dropping columns (the seed's RESULTS): a single particle bounces elastically from the two boundary rows, a large
+# column spreads as a fluid; nothing passes the rows (the run's leak check) and nothing is lost.
+add_test(NAME drop_single_np1 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 1 ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/drop_column.opts
+         -drop_width 0.005 -drop_height 0.005 -output_interval 0 -output_dir ${RUNDIR}/drop_single -quiet)
+add_test(NAME drop_single_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_drop.py ${RUNDIR}/drop_single --min-ratio 0.9)
+add_test(NAME drop_column_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/drop_column.opts
+         -output_interval 0 -output_dir ${RUNDIR}/drop_column -quiet)
+add_test(NAME drop_column_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_drop.py ${RUNDIR}/drop_column --max-ratio 0.1)
+set_tests_properties(drop_single_np1 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP drop_single TIMEOUT 120)
+set_tests_properties(drop_single_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED drop_single TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
+set_tests_properties(drop_column_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP drop_column TIMEOUT 300)
+set_tests_properties(drop_column_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED drop_column TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Dam break over a wedge: no leak through the wedge's rows (the run stops on one) and a jet with air under it
+# beyond the crest (coarse: 0.02 m spacing, 800 fluid particles).
+add_test(NAME wedge_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/dambreak_wedge.opts
+         -sph_dx 0.02 -sph_tfinal 0.8 -output_interval 0.04 -output_dir ${RUNDIR}/wedge -quiet)
+add_test(NAME wedge_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_wedge_jet.py ${RUNDIR}/wedge --min-extent 0.2)
+set_tests_properties(wedge_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP wedge TIMEOUT 300)
+set_tests_properties(wedge_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED wedge TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Forced surge in the tank's frame (body force) and in the laboratory (moving walls, plain gravity): the wall gauge
+# must agree (coarse: 0.04 m spacing, 3 s; walls by continuity in both, as extrapolated walls leave out a moving
+# wall's acceleration).
+foreach(frame full lab)
+  add_test(NAME slosh_frame_${frame}_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+           ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/slosh_surge.opts
+           -sph_dx 0.04 -tank_length 1.72 -sph_boundary_extrapolate false -slosh_frame ${frame} -sph_tfinal 3
+           -output_interval 0 -output_dir ${RUNDIR}/slosh_frame_${frame} -quiet)
+  set_tests_properties(slosh_frame_${frame}_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP slosh_frames TIMEOUT 300)
+endforeach()
+add_test(NAME slosh_frames_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_frames.py ${RUNDIR}/slosh_frame_full ${RUNDIR}/slosh_frame_lab --tol 0.1)
+set_tests_properties(slosh_frames_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_frames TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")

@@ -302,6 +302,31 @@ START_TEST(solitary_velocity)
 }
 END_TEST
 
+/* The first-order start: u = c eta/d, divergence-free with its w, the crest (d + H)/d times faster than the flux
+   relation's. */
+START_TEST(solitary_velocity_linear)
+{
+  const double H = 0.25, d = 0.25, g = 9.81, k = sph_solitary_k(H, d), c = sph_solitary_c(H, d, g), e = 1e-6 / k;
+  for (double x = -5 / k; x < 5 / k; x += 0.173 / k)
+    for (double y = 0; y < d + H; y += 0.09) {
+      double u, w, up, um, wp, wm, dum;
+      sph_solitary_velocity_linear(H, d, g, x, y, &u, &w);
+      sph_solitary_velocity_linear(H, d, g, x + e, y, &up, &dum);
+      sph_solitary_velocity_linear(H, d, g, x - e, y, &um, &dum);
+      sph_solitary_velocity_linear(H, d, g, x, y + 1e-6 * d, &dum, &wp);
+      sph_solitary_velocity_linear(H, d, g, x, y - 1e-6 * d, &dum, &wm);
+      ck_assert_msg(fabs(u - c * sph_solitary_eta(H, d, x) / d) < 1e-14 * c, "x = %g: u %g", x, u);
+      ck_assert_msg(fabs((up - um) / (2 * e) + (wp - wm) / (2e-6 * d)) < 1e-6 * c * k, "x = %g y = %g: div %g", x, y, (up - um) / (2 * e) + (wp - wm) / (2e-6 * d));
+    }
+  {
+    double ul, uf, w;
+    sph_solitary_velocity_linear(H, d, g, 0.0, 0.1, &ul, &w);
+    sph_solitary_velocity(H, d, g, 0.0, 0.1, &uf, &w);
+    ck_assert(fabs(ul / uf - (d + H) / d) < 1e-12);
+  }
+}
+END_TEST
+
 /* =================================================== Geometry =================================================== */
 
 static SPHPolygon Square(int ccw)
@@ -483,6 +508,7 @@ int main(void)
   tcase_add_test(tc, biesel_against_reference);
   tcase_add_test(tc, biesel_flap_hinge_limits);
   tcase_add_test(tc, goring_against_reference);
+  tcase_add_test(tc, solitary_velocity_linear);
   tcase_add_test(tc, goring_start_velocity);
   tcase_add_test(tc, goring_stroke);
   tcase_add_test(tc, goring_velocity_is_dxdt);

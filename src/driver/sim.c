@@ -127,6 +127,20 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t)
       sim->slots.rate[s].ay += f[1];
     }
   }
+  if (sim->scene.frame) { /* a turning frame: Euler, centrifugal and Coriolis terms per fluid particle */
+    SPHFrameState st;
+    PetscCall(sim->scene.frame(&sim->scene, &sim->par, t, &st));
+    for (PetscInt q = 0; q < sim->cl.nowned; q++) {
+      const PetscInt s = sim->cl.slot[q];
+      if (sim->slots.part[s].kind == SPH_KIND_FLUID) {
+        const double x[2] = {sim->cl.x[s], sim->cl.y[s]}, v[2] = {sim->slots.part[s].vx, sim->slots.part[s].vy};
+        double       a[2];
+        sph_frame_inertial(&st, x, v, a);
+        sim->slots.rate[s].ax += a[0];
+        sim->slots.rate[s].ay += a[1];
+      }
+    }
+  }
   PetscCall(PetscLogEventEnd(SimLogEvents.rates, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -141,14 +141,17 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
   const PetscReal h = par->h, rc = 2.0 * h;
   PetscReal       pl[2 * SPH_MAX_GAUGES], pg[2 * SPH_MAX_GAUGES], rl[2] = {-PETSC_MAX_REAL, 0}, rg[2];
 
+  PetscReal       sh[2] = {0, 0}; /* the instruments ride with a tank that moves */
+
   PetscFunctionBeginUser;
+  if (sc->carry) sc->carry(sc, t, sh);
   PetscCall(PetscArrayzero(pl, 2 * SPH_MAX_GAUGES));
   if (pr->ngauge) PetscCall(PetscArrayzero(pr->phi, pr->ngauge * pr->ny));
   for (PetscInt p = 0; p < P.n; p++) {
     if (P.kind[p] != SPH_KIND_FLUID) continue;
     const PetscReal x = P.x[2 * p], y = P.x[2 * p + 1], V = P.m[p] / P.rho[p];
     for (PetscInt g = 0; g < pr->ngauge; g++) {
-      const PetscReal ex = x - pr->gx[g];
+      const PetscReal ex = x - pr->gx[g] - sh[0];
       if (PetscAbsReal(ex) >= rc) continue;
       {
         const PetscInt k0 = PetscMax(0, (PetscInt)PetscCeilReal((y - rc - pr->y0) / pr->dy));
@@ -160,7 +163,7 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
       }
     }
     for (PetscInt q = 0; q < pr->nprobe; q++) {
-      const PetscReal ex = x - pr->pxy[2 * q], ey = y - pr->pxy[2 * q + 1], r2 = ex * ex + ey * ey;
+      const PetscReal ex = x - pr->pxy[2 * q] - sh[0], ey = y - pr->pxy[2 * q + 1] - sh[1], r2 = ex * ex + ey * ey;
       if (r2 >= rc * rc) continue;
       {
         /* hydrostatic extrapolation from the particle to the probe (Adami et al. 2012 extrapolate to walls so) */

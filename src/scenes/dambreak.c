@@ -1,11 +1,17 @@
 /* Dam break of Martin & Moyce (1952): a column a wide and n^2 a high (n^2 = 2 by default) against the back wall,
    collapsing along a dry bed; -dambreak_drop lifts it off the bed, so it falls first (a high drop of a column).
-   Writes the surge front as front.csv: t, x_front, T = t sqrt(2g/a), Z = x_front/a. */
-#include "sph_scene.h"
+   Obstacles on the bed (-obstacle_rect, -obstacle_poly1..8, as in the flume) make Monaghan's (1994) dam break over
+   a wedge. Writes the surge front as front.csv: t, x_front, T = t sqrt(2g/a), Z = x_front/a. */
+#include "sph_flume.h"
+
+#define DAMBREAK_MAX_OBSTACLES 8
 
 typedef struct {
   TankGeometry tank;
-  PetscReal    a, height, drop;
+  PetscReal    a, height, drop, dx;
+  PetscInt     nobst;
+  SPHPolygon   obst[DAMBREAK_MAX_OBSTACLES];
+  PetscInt     obst_body[DAMBREAK_MAX_OBSTACLES];
   FILE        *front;
 } DamBreakCtx;
 
@@ -23,7 +29,18 @@ static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSi
   /* a column in free fall carries no pressure: a lifted one starts at rest density */
   PetscCall(TankLayFluidBlock(par, 0.0, c->a, c->drop, c->drop + c->height, c->drop == 0 ? PETSC_TRUE : PETSC_FALSE, sink));
   PetscCall(TankLayWalls(&c->tank, par, DamBreakSurface, c, sink));
+  for (PetscInt o = 0; o < c->nobst; o++) PetscCall(SolidLayPolygon(&c->obst[o], par, c->obst_body[o], NULL, NULL, sink));
   PetscFunctionReturn(0);
+}
+
+/* The tank's test, and fluid beyond the first row of an obstacle has gone through it. */
+static PetscBool DamBreakLeaked(const Scene *scene, PetscReal t, PetscReal x, PetscReal y)
+{
+  const DamBreakCtx *c = (const DamBreakCtx *)scene->ctx;
+  if (TankLeaked(scene, t, x, y)) return PETSC_TRUE;
+  for (PetscInt o = 0; o < c->nobst; o++)
+    if (sph_polygon_signed_distance(&c->obst[o], x, y) < -0.5 * c->dx * (1.0 + 1e-6)) return PETSC_TRUE;
+  return PETSC_FALSE;
 }
 
 /* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0; particles
@@ -86,5 +103,18 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
   scene->destroy    = DamBreakDestroy;
   TankSetExtent(&c->tank, par, scene);
   PetscCall(SceneAddBody(comm, scene, "endwall", PETSC_FALSE, &c->tank.endwall_body)); /* the wall the surge hits */
+  c->dx = par->dx;
+  PetscCall(SolidObstaclesFromOptions(comm, &c->nobst, c->obst, DAMBREAK_MAX_OBSTACLES));
+  for (PetscInt o = 0; o < c->nobst; o++) {
+    char      name[32];
+    PetscReal clear = PETSC_MAX_REAL;
+    /* the column's lattice must sit half a spacing or more clear of every obstacle */
+    for (PetscInt j = (PetscInt)round(c->drop / par->dx); (j + 0.5) * par->dx < c->drop + c->height; j++)
+      for (PetscInt i = 0; (i + 0.5) * par->dx < c->a; i++) clear = PetscMin(clear, sph_polygon_signed_distance(&c->obst[o], (i + 0.5) * par->dx, (j + 0.5) * par->dx));
+    PetscCheck(clear >= 0.5 * par->dx * (1.0 - 1e-9), comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacle %" PetscInt_FMT " overlaps the column (x in [0, %g] m, y in [%g, %g] m): move it at least half a spacing (%g m) away", o + 1, (double)c->a, (double)c->drop, (double)(c->drop + c->height), (double)(0.5 * par->dx));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "obstacle%" PetscInt_FMT, o + 1));
+    PetscCall(SceneAddBody(comm, scene, name, PETSC_FALSE, &c->obst_body[o]));
+  }
+  if (c->nobst) scene->leaked = DamBreakLeaked;
   PetscFunctionReturn(0);
 }

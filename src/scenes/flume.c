@@ -16,6 +16,7 @@ typedef struct {
   SPHPolygon   solid[FLUME_MAX_SOLIDS];
   PetscInt     solid_body[FLUME_MAX_SOLIDS];
   PetscReal    sol_H, sol_x0;   /* solitary wave in the basin: height (m; 0 none) and crest position (m) */
+  PetscBool    sol_linear;      /* its velocity from u = c eta/d instead of c eta/(d + eta) */
   PetscInt     back_cols;       /* bed columns behind the paddle's rest position */
   PetscInt     pack;            /* packing iterations against the solids; 0: lattice with half-spacing clearance */
   PetscReal    dx;
@@ -30,7 +31,8 @@ static PetscReal FlumeSurface(void *ctx, PetscReal x)
 static void FlumeInitialVelocity(Scene *scene, const SPHParams *par, PetscReal x, PetscReal y, PetscReal v[2])
 {
   const FlumeCtx *c = (const FlumeCtx *)scene->ctx;
-  sph_solitary_velocity(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
+  if (c->sol_linear) sph_solitary_velocity_linear(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
+  else sph_solitary_velocity(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
 }
 
 /* Signed distance to the nearest solid (beach, obstacles): positive in the fluid. */
@@ -230,6 +232,8 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
 {
   FlumeCtx  *c;
   PetscReal  toe = -1, cot = 19.85, hd = 0, x0 = -1;
+  const char *solvel[] = {"flux", "linear"};
+  PetscInt    isolvel  = 0;
   PetscBool  has_toe = PETSC_FALSE;
   PetscInt   nobst   = 0, body;
   const PetscReal dx = par->dx;
@@ -248,13 +252,15 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   PetscCall(PetscOptionsReal("-beach_cot", "Beach slope as cot(beta): 19.85 for a 1:19.85 beach (1)", "", cot, &cot, NULL));
   PetscCall(PetscOptionsInt("-solid_pack", "Packing iterations that even out the fluid against the beach and the obstacles, so a slope holds the fluid as close as a flat bed does (1); 0: the plain lattice, half a spacing clear of them", "", c->pack, &c->pack, NULL));
   PetscCall(PetscOptionsReal("-solitary_hd", "Solitary wave placed in the basin at t = 0: height over depth H/d (1); 0 for none; above 0.78 it breaks", "", hd, &hd, NULL));
+  PetscCall(PetscOptionsEList("-solitary_velocity", "Velocity of that wave at t = 0: flux, u = c eta/(d + eta) (a wave of permanent form); linear, u = c eta/d (the first-order relation: the crest faster by (d + H)/d)", "", solvel, 2, solvel[0], &isolvel, NULL));
   PetscCall(PetscOptionsReal("-solitary_x", "Crest position of that wave at t = 0 (m); default: its front tail (eta/H = 0.002) at the left wall", "", x0, &x0, NULL));
   PetscOptionsEnd();
   PetscCheck(c->depth > 0 && c->depth < c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_depth %g must be in (0, -tank_height = %g) m", (double)c->depth, (double)c->tank.height);
   c->depth = PetscMax(1.0, round(c->depth / dx)) * dx;
   PetscCheck(c->pack >= 0 && c->pack <= 10000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solid_pack %" PetscInt_FMT " must be in [0, 10000] iterations", c->pack);
   PetscCheck(hd >= 0 && hd <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solitary_hd %g must be in [0, 2]", (double)hd);
-  c->sol_H = hd * c->depth;
+  c->sol_H      = hd * c->depth;
+  c->sol_linear = isolvel == 1 ? PETSC_TRUE : PETSC_FALSE;
   if (c->sol_H > 0) {
     c->sol_x0 = x0 >= 0 ? x0 : 3.8 / sph_solitary_k(c->sol_H, c->depth);
     PetscCheck(c->sol_x0 > 0 && c->sol_x0 < c->tank.length, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solitary_x %g must be inside the tank (0, %g) m", (double)c->sol_x0, (double)c->tank.length);

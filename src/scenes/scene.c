@@ -7,6 +7,7 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm, const SPHParams *, Scene *);
 PetscErrorCode SceneCreate_Still(MPI_Comm, const SPHParams *, Scene *);
 PetscErrorCode SceneCreate_Flume(MPI_Comm, const SPHParams *, Scene *);
 PetscErrorCode SceneCreate_Slosh(MPI_Comm, const SPHParams *, Scene *);
+PetscErrorCode SceneCreate_Drop(MPI_Comm, const SPHParams *, Scene *);
 static const struct {
   const char  *name;
   SceneBuilder build;
@@ -15,7 +16,8 @@ static const struct {
   {"dambreak", SceneCreate_DamBreak, "Martin & Moyce column collapsing along a dry bed"},
   {"still", SceneCreate_Still, "still water in a tank"},
   {"flume", SceneCreate_Flume, "the numerical wave tank: wavemaker, beach, obstacles, solitary waves"},
-  {"slosh", SceneCreate_Slosh, "a sloshing tank: free sloshing from a tilted surface, or surge by the body force"},
+  {"slosh", SceneCreate_Slosh, "a sloshing tank: free sloshing from a tilted surface, surge and roll by the body force"},
+  {"drop", SceneCreate_Drop, "a block of fluid, from one particle to a column, dropped onto the bed"},
 };
 static const int nscene = (int)(sizeof(scene_table) / sizeof(scene_table[0]));
 
