@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Forced surge of Faltinsen et al. (2000) (input/slosh_surge.opts: L = 1.73 m, h = 0.6 m, A = 0.032 m, T = 1.3 s):
-the elevation 0.05 m from the left wall against the measured record (../shared/reference/
-faltinsen_2000_sloshing_eta.csv) at each resolution. For every measured crest and trough of at least a quarter of
+the elevation 0.05 m from the left wall against the measured record (tests/data/faltinsen_2000_sloshing_eta.csv,
+digitised from their Fig. 7) at each resolution. For every measured crest and trough of at least a quarter of
 the record's largest (sphout.crests_and_troughs) it prints the computed extreme's error, then the mean and largest
 error in size of crests and troughs and the wall time; writes bench/slosh_surge.csv and bench/slosh_surge.png.
 
@@ -18,7 +18,7 @@ import numpy as np
 import sphout  # from this folder
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-REF = os.path.join(os.path.dirname(ROOT), 'shared', 'reference', 'faltinsen_2000_sloshing_eta.csv')
+REF = os.path.join(ROOT, 'tests', 'data', 'faltinsen_2000_sloshing_eta.csv')  # a copy of ../shared/reference's
 
 
 def errors(outdir, ref):

@@ -256,7 +256,7 @@ set_tests_properties(wedge_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick"
 set_tests_properties(wedge_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED wedge TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Forced surge in the tank's frame (body force) and in the laboratory (moving walls, plain gravity): the wall gauge
-# must agree (coarse: 0.04 m spacing, 3 s; walls by continuity in both, as extrapolated walls leave out a moving
+# must agree, and follow the first crests and trough Faltinsen et al. (2000) measured within 50 % (coarse: 0.04 m spacing, 3 s; walls by continuity in both, as extrapolated walls leave out a moving
 # wall's acceleration).
 foreach(frame full lab)
   add_test(NAME slosh_frame_${frame}_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
@@ -265,5 +265,16 @@ foreach(frame full lab)
            -output_interval 0 -output_dir ${RUNDIR}/slosh_frame_${frame} -quiet)
   set_tests_properties(slosh_frame_${frame}_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP slosh_frames TIMEOUT 300)
 endforeach()
-add_test(NAME slosh_frames_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_frames.py ${RUNDIR}/slosh_frame_full ${RUNDIR}/slosh_frame_lab --tol 0.1)
+add_test(NAME slosh_frames_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_frames.py ${RUNDIR}/slosh_frame_full ${RUNDIR}/slosh_frame_lab --tol 0.1
+         --reference ${CMAKE_SOURCE_DIR}/tests/data/faltinsen_2000_sloshing_eta.csv --ref-tol 0.5)
 set_tests_properties(slosh_frames_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_frames TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
+
+# The breaker of input/breaking.opts plunges (the seed's Fig. 2): a jet at least half the wave height across over
+# air, several spacings thick, whose tip lands on the water ahead (the shipped resolution, d/dx 25, in a tank cut
+# to 5.5 m and run to 1.3 s: the jet lands by 1.0 s, 4.1 m from the left wall).
+add_test(NAME plunge_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/breaking.opts
+         -tank_length 5.5 -sph_tfinal 1.3 -gauge_x 1.25,2.0,3.0,4.0,5.0 -output_interval 0.05 -output_dir ${RUNDIR}/plunge -quiet)
+add_test(NAME plunge_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_plunge.py ${RUNDIR}/plunge --min-extent 0.5 --min-layers 3 --require-landing)
+set_tests_properties(plunge_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP plunge TIMEOUT 900)
+set_tests_properties(plunge_check PROPERTIES LABELS validation FIXTURES_REQUIRED plunge TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
