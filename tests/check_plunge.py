@@ -18,12 +18,16 @@ ap.add_argument('outdir')
 ap.add_argument('--min-extent', type=float, default=0.5, help='widest cavity at least this many wave heights across')
 ap.add_argument('--min-layers', type=int, default=3, help='jet at least this many spacings thick')
 ap.add_argument('--require-landing', action='store_true', help='fail if the jet does not land on the water ahead')
+ap.add_argument('--height', type=float, help='wave height H (m); default that of the solitary wave (-solitary_hd)')
+ap.add_argument('--above', type=float, help='count air only above this height (m; default half the depth, which '
+                'leaves out gaps at the bed)')
 a = ap.parse_args()
 s = sphout.summary(a.outdir)
 opts = sphout.run_options(a.outdir)
 dx = s['parameters']['dx']
 d = sphout.still_depth(s)
-H = sphout.option(opts, 'solitary_hd', float) * d
+H = a.height if a.height else sphout.option(opts, 'solitary_hd', float, cli='--height') * d
+above = a.above if a.above is not None else 0.5 * d
 L = sphout.tank_length(s, opts)
 h = s['parameters']['h']
 ytop = sphout.option(opts, 'tank_height', float, 3 * d)
@@ -34,7 +38,7 @@ for p in sphout.snapshots(a.outdir):
     t = float(snap['Time'])
     grid = sphout.fluid_fraction(x, y, dx, h, 0.0, L, -3 * dx, ytop)
     cav = [c for c in sphout.cavities(x, y, dx, h, 0.0, L, -3 * dx, ytop, min_layers=a.min_layers, grid=grid)
-           if c['bottom'] > 0.5 * d]  # air over the water, not a gap at the bed
+           if c['bottom'] > above]  # air over the water, not a gap at the bed
     if not cav:
         continue
     # runs of neighbouring verticals (dx/2 apart; a jet breaking up over up to two spacings still counts as one)
