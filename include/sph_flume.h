@@ -33,6 +33,8 @@ PetscReal      WavemakerFace(const Wavemaker *wm, PetscReal t, PetscReal y);
    (r < rows), about dx apart along it; points closer than dx/2 to one already laid are skipped (corners, thin
    solids). surface(x): free-surface height for the hydrostatic density (src/scenes/solid.c). */
 PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscInt body, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink);
+/* Fluid beyond the first row (half a spacing in) of any of the n solids has gone through it. */
+PetscBool      SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal x, PetscReal y);
 /* Reads the obstacles: -obstacle_rect x0,y0,x1,y1[,...] and -obstacle_poly1 .. -obstacle_poly8 x,y,x,y,... */
 PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon *polys, PetscInt maxn);
 #endif

@@ -140,7 +140,6 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
   const ParticleView P = *view;
   const PetscReal h = par->h, rc = 2.0 * h;
   PetscReal       pl[2 * SPH_MAX_GAUGES], pg[2 * SPH_MAX_GAUGES], rl[2] = {-PETSC_MAX_REAL, 0}, rg[2];
-
   PetscReal       sh[2] = {0, 0}; /* the instruments ride with a tank that moves */
 
   PetscFunctionBeginUser;

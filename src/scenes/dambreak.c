@@ -37,10 +37,7 @@ static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSi
 static PetscBool DamBreakLeaked(const Scene *scene, PetscReal t, PetscReal x, PetscReal y)
 {
   const DamBreakCtx *c = (const DamBreakCtx *)scene->ctx;
-  if (TankLeaked(scene, t, x, y)) return PETSC_TRUE;
-  for (PetscInt o = 0; o < c->nobst; o++)
-    if (sph_polygon_signed_distance(&c->obst[o], x, y) < -0.5 * c->dx * (1.0 + 1e-6)) return PETSC_TRUE;
-  return PETSC_FALSE;
+  return TankLeaked(scene, t, x, y) || SolidsLeaked(c->obst, c->nobst, c->dx, x, y) ? PETSC_TRUE : PETSC_FALSE;
 }
 
 /* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0; particles

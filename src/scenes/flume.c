@@ -223,9 +223,7 @@ static PetscBool FlumeLeaked(const Scene *scene, PetscReal t, PetscReal x, Petsc
   if (y < Ht - half || c->roof) { /* one that landed in a wall's top row came over it, not through */
     if (y < -half || x > c->tank.length + half || x < WavemakerFace(&c->wm, t, y) - half) return PETSC_TRUE;
   }
-  for (PetscInt s = 0; s < c->nsolid; s++)
-    if (sph_polygon_signed_distance(&c->solid[s], x, y) < -half * (1.0 + 1e-6)) return PETSC_TRUE;
-  return PETSC_FALSE;
+  return SolidsLeaked(c->solid, c->nsolid, c->dx, x, y);
 }
 
 PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *scene)

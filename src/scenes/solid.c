@@ -108,6 +108,13 @@ static PetscErrorCode PolygonCheck(MPI_Comm comm, const char *opt, const SPHPoly
   PetscFunctionReturn(0);
 }
 
+PetscBool SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal x, PetscReal y)
+{
+  for (PetscInt s = 0; s < n; s++)
+    if (sph_polygon_signed_distance(&P[s], x, y) < -0.5 * dx * (1.0 + 1e-6)) return PETSC_TRUE;
+  return PETSC_FALSE;
+}
+
 PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon *polys, PetscInt maxn)
 {
   PetscReal v[2 * SPH_POLY_MAX];
