@@ -60,6 +60,9 @@ PetscErrorCode SimDestroy(Sim **sim);
    and the cell grid): on failure sim->fault says why and where, and a further SimStep is an error. Fluid that
    left an open tank over its walls is removed and counted in sim->nremoved. */
 PetscErrorCode SimStep(Sim *sim);
+/* -dry_run: prints the plan (particles per rank, the time step and steps, the wall time from 5 timed steps, the
+   memory after set-up, the output volume) and leaves the simulation stepped: destroy it afterwards. */
+PetscErrorCode SimPlan(Sim *sim);
 /* The failure as a message naming step, time, particle, position and cause, with what to change. */
 PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */

@@ -4,22 +4,46 @@ static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Parti
 
 #include "sph_sim.h"
 #include "sph_probes.h"
+#include "sph_input.h"
 
-int main(int argc, char **argv)
+/* Everything between PETSc's start and end, so that main can turn an input error into exit status 1. */
+static PetscErrorCode Main(void)
 {
   Sim      *sim = NULL;
-  PetscBool has_help;
+  PetscBool has_help, dry = PETSC_FALSE;
 
-  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscFunctionBeginUser;
   PetscCall(PetscOptionsHasHelp(NULL, &has_help));
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-dry_run", &dry, NULL)); /* print the plan and stop */
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
-  if (!has_help) PetscCall(SimRun(sim));
+  if (dry && !has_help) {
+    Probes pr; /* the measurement options are read too, so a typo among them is caught */
+    PetscCall(ProbesSetFromOptions(sim->comm, &sim->par, &sim->scene, &pr));
+    PetscCall(ProbesDestroy(&pr));
+    PetscCall(InputCheckUnusedOptions(sim->comm));
+    PetscCall(SimPlan(sim));
+  } else if (!has_help) PetscCall(SimRun(sim));
   else { /* list the measurement options too */
     Probes pr;
     PetscCall(ProbesSetFromOptions(sim->comm, &sim->par, &sim->scene, &pr));
     PetscCall(ProbesDestroy(&pr));
   }
   PetscCall(SimDestroy(&sim));
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscErrorCode ierr;
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(InputErrorsInstall());
+  ierr = Main();
+  if (ierr && InputErrorRaised()) { /* the one line is printed: no banner, status 1 */
+    (void)PetscFinalize();
+    return 1;
+  }
+  if (ierr) return (int)ierr; /* PETSc's report of an internal fault is printed */
   PetscCall(PetscFinalize());
   return 0;
 }

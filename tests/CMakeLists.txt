@@ -44,6 +44,11 @@ target_link_libraries(test_iact PRIVATE sphcore PkgConfig::CHECK)
 add_test(NAME iact COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} $<TARGET_FILE:test_iact>)
 set_tests_properties(iact PROPERTIES LABELS quick TIMEOUT 60)
 
+add_executable(test_input test_input.c)
+target_link_libraries(test_input PRIVATE sphcore PkgConfig::CHECK)
+add_test(NAME input COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} $<TARGET_FILE:test_input>)
+set_tests_properties(input PROPERTIES LABELS quick TIMEOUT 60)
+
 add_executable(test_snapshot test_snapshot.c)
 target_link_libraries(test_snapshot PRIVATE sphcore)
 foreach(np 1 3)
@@ -278,3 +283,19 @@ add_test(NAME plunge_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
 add_test(NAME plunge_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_plunge.py ${RUNDIR}/plunge --min-extent 0.5 --min-layers 3 --require-landing)
 set_tests_properties(plunge_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP plunge TIMEOUT 900)
 set_tests_properties(plunge_check PROPERTIES LABELS validation FIXTURES_REQUIRED plunge TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Waves breaking on a slope (input/beach_breaking.opts): the piston's solitary wave plunges on the 1:10 beach, a jet
+# at least half the wave height (0.18 m) across over air, several spacings thick, landing on the water ahead; at
+# d/dx 25 instead of the shipped 40 to keep the suite short (the jet is 0.62 H there, 0.75 H at 40).
+add_test(NAME beach_breaking_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/beach_breaking.opts
+         -sph_dx 0.016 -sph_tfinal 3.0 -output_dir ${RUNDIR}/beach_breaking -quiet)
+add_test(NAME beach_breaking_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_plunge.py ${RUNDIR}/beach_breaking
+         --height 0.18 --above 0.2 --min-extent 0.5 --min-layers 3 --require-landing)
+set_tests_properties(beach_breaking_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP beachbr TIMEOUT 900)
+set_tests_properties(beach_breaking_check PROPERTIES LABELS validation FIXTURES_REQUIRED beachbr TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Bad input as a user types it: one line, status 1, no banner, nothing earlier overwritten.
+add_test(NAME input_errors COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_input.py
+         ${SPHWAVE} ${MPIEXEC_EXECUTABLE} ${RUNDIR})
+set_tests_properties(input_errors PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include "sph_sim.h"
 #include "sph_output.h"
 #include "sph_probes.h"
+#include "sph_input.h"
 
 /* Due when t has reached the next multiple of the interval; a tiny tolerance absorbs round-off in t. */
 static PetscBool Due(PetscReal t, PetscReal next) { return t >= next - 1e-9 * PetscMax(1.0, PetscAbsReal(next)) ? PETSC_TRUE : PETSC_FALSE; }
@@ -80,6 +81,7 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(ProbesCreate(sim->comm, par, &sim->scene, &P, &pr));
     PetscCall(SimRestoreParticles(sim, &P));
   }
+  PetscCall(InputCheckUnusedOptions(sim->comm)); /* every option has been read by now */
   PetscCall(PetscPrintf(sim->comm, "sphwave: scene %s, %" PetscInt_FMT " fluid + %" PetscInt_FMT " boundary particles on %d ranks (%" PetscInt_FMT " x %" PetscInt_FMT "), cells %" PetscInt_FMT " x %" PetscInt_FMT ", dx %g m, h %g m, c0 %g m/s\n", sim->scene.name, sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm, sim->dec.pn, sim->dec.M, sim->dec.N, (double)par->dx, (double)par->h, (double)par->c0));
   PetscCall(PetscLogStageRegister("TimeLoop", &stage));
   PetscCall(PetscLogStagePush(stage));

@@ -1,6 +1,7 @@
 /* Set-up: options, the scene, a decomposition balanced on the scene's particle work, and the particles laid by the
    scene's builder into the swarm. */
 #include "sph_sim.h"
+#include "sph_input.h"
 
 /* ---- work histogram: a first pass of the builder counts particles per cell column and row ---- */
 typedef struct {
@@ -149,6 +150,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   PetscCall(SPHParamsFromOptions(comm, &sim->par));
   PetscCall(SceneCreateFromOptions(comm, &sim->par, &sim->scene));
   PetscCall(SPHParamsSetDepth(&sim->par, sim->scene.H));
+  PetscCall(InputWarnResolution(comm, sim->scene.H, sim->par.dx, sim->par.c0, sim->par.g > 0 ? sim->par.g : 9.81));
   /* cells 2h + skin wide; a particle may drift skin/2 before its rank must hand it over */
   cellw     = 2.0 * sim->par.h * (1.0 + sim->par.skin);
   skin_dist = 0.5 * (cellw - 2.0 * sim->par.h);

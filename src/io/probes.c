@@ -1,4 +1,5 @@
 /* The instruments of the wave tank, computed from the particles at the sampling time (never from snapshots). */
+#include "sph_options.h"
 #include "sph_probes.h"
 #include "sph_kernel.h"
 #include "sph_eos.h"
@@ -28,9 +29,9 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   pr->nprobe    = 2 * SPH_MAX_GAUGES;
   PetscOptionsBegin(pr->comm, NULL, "Measurements (CSV in -output_dir)", "sphwave");
   PetscCall(PetscOptionsReal("-measure_interval", "Simulated time between samples of gauges, probes, forces, run-up and paddle (s); default: the diagnostics interval", "", pr->interval, &pr->interval, NULL));
-  PetscCall(PetscOptionsRealArray("-gauge_x", "Wave gauges: free-surface elevation above the still water at these x (m), comma-separated", "", pr->gx, &pr->ngauge, &set));
+  SPHOptionsRealList("-gauge_x", "Wave gauges: free-surface elevation above the still water at these x (m), comma-separated", pr->gx, &pr->ngauge, &set);
   if (!set) pr->ngauge = 0;
-  PetscCall(PetscOptionsRealArray("-probe_xy", "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure extrapolated to the point along the body force, so a probe on a wall, the bed or a body (corners too) reads what the surface feels", "", pr->pxy, &pr->nprobe, &set));
+  SPHOptionsRealList("-probe_xy", "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure extrapolated to the point along the body force, so a probe on a wall, the bed or a body (corners too) reads what the surface feels", pr->pxy, &pr->nprobe, &set);
   if (!set) pr->nprobe = 0;
   PetscOptionsEnd();
   PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s", (double)pr->interval);

@@ -1,5 +1,6 @@
 /* Solids made of boundary particles: rows parallel to each wet edge of a polygon (beach, obstacles), so sloping and
    polygonal walls are as tight as the straight walls of the tank. */
+#include "sph_options.h"
 #include "sph_flume.h"
 
 /* A hash of laid points on a dx/2 grid over the polygon's box, to skip near-duplicates where rows of two edges
@@ -125,7 +126,7 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon 
   *n = 0;
   PetscOptionsBegin(comm, NULL, "Obstacles (solids of boundary particles; force on each in forces.csv)", "sphwave");
   nv = 2 * SPH_POLY_MAX;
-  PetscCall(PetscOptionsRealArray("-obstacle_rect", "Rectangles x0,y0,x1,y1 (m), several in a row: x0,y0,x1,y1,x0,y0,x1,y1", "", v, &nv, &set));
+  SPHOptionsRealList("-obstacle_rect", "Rectangles x0,y0,x1,y1 (m), several in a row: x0,y0,x1,y1,x0,y0,x1,y1", v, &nv, &set);
   if (set) {
     PetscCheck(nv % 4 == 0 && nv > 0, comm, PETSC_ERR_ARG_WRONG, "-obstacle_rect takes groups of 4 numbers x0,y0,x1,y1 (m); got %" PetscInt_FMT, nv);
     for (PetscInt r = 0; r < nv / 4; r++) {
@@ -145,7 +146,7 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon 
     char opt[32];
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-obstacle_poly%d", q));
     nv = 2 * SPH_POLY_MAX;
-    PetscCall(PetscOptionsRealArray(opt, "Closed polygon x1,y1,x2,y2,... (m), either orientation, at most 64 vertices", "", v, &nv, &set));
+    SPHOptionsRealList(opt, "Closed polygon x1,y1,x2,y2,... (m), either orientation, at most 64 vertices", v, &nv, &set);
     if (!set) continue;
     PetscCheck(*n < maxn, comm, PETSC_ERR_ARG_OUTOFRANGE, "At most %" PetscInt_FMT " obstacles", maxn);
     PetscCheck(nv % 2 == 0, comm, PETSC_ERR_ARG_WRONG, "%s takes x,y pairs (m); got %" PetscInt_FMT " numbers", opt, nv);

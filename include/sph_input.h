@@ -1,0 +1,23 @@
+/* What a user gets for bad input: one line on rank 0, "sphwave: error: <what>, <accepted>", and exit status 1,
+   instead of PETSc's error banner (kept with -debug, and always for internal faults); and an option that nothing
+   read is an error at start-up, with the closest valid name. */
+#ifndef SPHWAVE_INPUT_H
+#define SPHWAVE_INPUT_H
+#include <petscsys.h>
+
+/* Installs the one-line handler for input errors (PETSc's codes for wrong, out-of-range or incompatible
+   arguments, user input and files), unless -debug is given. */
+PetscErrorCode InputErrorsInstall(void);
+/* Whether an input error was raised (main then exits with status 1). */
+PetscBool      InputErrorRaised(void);
+/* Every option in the database that nothing read and that is sphwave's (one of its prefixes, or within two edits
+   of one of its names) is an error naming the closest name (collective; call once every option has been read).
+   With -options_left the same list is a warning instead, and PETSc reports at exit as usual. */
+PetscErrorCode InputCheckUnusedOptions(MPI_Comm comm);
+/* Warnings (rank 0, the run goes on) for a resolution that cannot give a usable answer: fewer than 5 spacings over
+   the representative depth H, a sound speed below 10 times the free-fall speed sqrt(2 g H). */
+PetscErrorCode InputWarnResolution(MPI_Comm comm, PetscReal H, PetscReal dx, PetscReal c0, PetscReal g);
+/* The closest of n names to s by edit distance (for the suggestions; pure, for the tests); NULL if none is
+   within max edits. */
+const char    *InputClosestName(const char *s, const char *const *names, PetscInt n, PetscInt max);
+#endif

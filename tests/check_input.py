@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Drives the solver with bad input, as a user would type it, and checks what the user sees: exit status 1, the
+one line "sphwave: error: ..." naming the option and what is accepted, no PETSc error banner (it comes back with
+-debug), and that nothing of an earlier run in the output directory is overwritten; and that -dry_run prints the plan
+(particles, time step and steps, wall time, memory, output) and writes nothing.
+
+  tests/check_input.py SPHWAVE MPIEXEC WORKDIR
+"""
+import os
+import re
+import subprocess
+import sys
+
+sphwave, mpiexec, work = sys.argv[1:4]
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+outdir = os.path.join(work, 'input_out')
+os.makedirs(outdir, exist_ok=True)
+keep = os.path.join(outdir, 'summary.json')
+with open(keep, 'w') as f:
+    f.write('{"earlier": "run"}\n')
+base = [mpiexec, '-n', '2', '--oversubscribe', sphwave, '-options_file', os.path.join(root, 'input', 'dambreak.opts'),
+        '-sph_dx', '0.02', '-sph_max_steps', '2', '-output_interval', '0', '-output_dir', outdir, '-quiet']
+CASES = [  # extra options, expected status, pattern that must be in the output, whether PETSc's banner may appear
+    (['-sph_dxx', '0.01'], 1, r'^sphwave: error: unknown option -sph_dxx \(did you mean -sph_dx\?\)', False),
+    (['-tank_lenght', '3'], 1, r'^sphwave: error: unknown option -tank_lenght \(did you mean -tank_length\?\)', False),
+    (['-sph_cfl', '2'], 1, r'^sphwave: error: -sph_cfl 2\.? must be in \(0, 1\]', False),
+    (['-sph_dx', '-1'], 1, r'^sphwave: error: .*-sph_dx', False),
+    (['-sph_cfl', '2', '-debug'], None, r'PETSC ERROR', True),
+    (['-sph_dxx', '0.01', '-options_left'], 0, r'sphwave: warning: option -sph_dxx was not read by anything \(did you mean -sph_dx\?\)', True),
+]
+fails = []
+for extra, status, pattern, banner in CASES:
+    run = subprocess.run(base + extra, capture_output=True, text=True, timeout=300)
+    out = run.stdout + run.stderr
+    what = ' '.join(extra)
+    if status is not None and run.returncode != status:
+        fails.append(f'{what}: exit status {run.returncode}, expected {status}')
+    if status is None and run.returncode == 0:
+        fails.append(f'{what}: exit status 0')
+    if not re.search(pattern, out, re.M):
+        fails.append(f'{what}: no line matching {pattern!r} in:\n{out}')
+    if not banner and 'PETSC ERROR' in out:
+        fails.append(f'{what}: PETSc\'s error banner is shown:\n{out}')
+    if status == 1 and len(re.findall(r'^sphwave: error:', out, re.M)) != 1:
+        fails.append(f'{what}: the error line is not printed exactly once:\n{out}')
+    if status == 1 and open(keep).read() != '{"earlier": "run"}\n':
+        fails.append(f'{what}: the earlier summary.json was overwritten')
+        with open(keep, 'w') as f:
+            f.write('{"earlier": "run"}\n')
+    print(f'{what}: exit {run.returncode}: ' + (re.search(pattern, out, re.M).group(0) if re.search(pattern, out, re.M) else '?'))
+# -dry_run: the plan, and nothing written
+plan_dir = os.path.join(work, 'input_dry_run')
+if os.path.exists(plan_dir):
+    import shutil
+    shutil.rmtree(plan_dir)
+run = subprocess.run([a if a != outdir else plan_dir for a in base] + ['-dry_run'], capture_output=True, text=True, timeout=300)
+out = run.stdout + run.stderr
+if run.returncode != 0:
+    fails.append(f'-dry_run: exit status {run.returncode}:\n{out}')
+for pat in [r'particles: \d+ fluid \+ \d+ boundary on 2 ranks', r'time step: [0-9.e+-]+ s .* about \d+ steps', r'wall time: [0-9.e+-]+ s per step',
+            r'memory: \d+ MB', r'output: \d+ snapshots']:
+    if not re.search(pat, out):
+        fails.append(f'-dry_run: no line matching {pat!r} in:\n{out}')
+if os.path.exists(plan_dir):
+    fails.append('-dry_run created the output directory')
+print('-dry_run: ' + ' | '.join(l.strip() for l in out.splitlines() if l.startswith('  ')))
+if fails:
+    print('FAIL:\n' + '\n'.join(fails))
+    sys.exit(1)
+print('bad input: one line and status 1 in every case')
