@@ -57,7 +57,7 @@ run = subprocess.run([a if a != outdir else plan_dir for a in base] + ['-dry_run
 out = run.stdout + run.stderr
 if run.returncode != 0:
     fails.append(f'-dry_run: exit status {run.returncode}:\n{out}')
-for pat in [r'particles: \d+ fluid \+ \d+ boundary on 2 ranks', r'time step: [0-9.e+-]+ s .* about \d+ steps', r'wall time: [0-9.e+-]+ s per step',
+for pat in [r'particles: \d+ fluid \+ \d+ boundary on 2 ranks', r'time step: [0-9.e+-]+ s .* at least \d+ steps', r'wall time: [0-9.e+-]+ s per step',
             r'memory: \d+ MB', r'output: \d+ snapshots']:
     if not re.search(pat, out):
         fails.append(f'-dry_run: no line matching {pat!r} in:\n{out}')
