@@ -2,6 +2,7 @@ static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Parti
                            "Run a scene with:  mpirun -n 2 sphwave -options_file input/breaking.opts [-option value ...]\n"
                            "Options are grouped as -sph_* (scheme), -tank_* and -<scene>_* (geometry), -output_* (files).\n\n";
 
+#include <string.h>
 #include "sph_sim.h"
 #include "sph_probes.h"
 #include "sph_input.h"
@@ -29,14 +30,39 @@ static PetscErrorCode Main(void)
     PetscCall(ProbesDestroy(&pr));
   }
   PetscCall(SimDestroy(&sim));
+  if (has_help) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\nPETSc's own options (solvers, logging, debugging): sphwave -help -help_petsc\n"));
   PetscFunctionReturn(0);
+}
+
+/* -help shows sphwave's options first: PETSc would print its generic options at start-up, before them, so -help is
+   kept from PETSc and set again afterwards; -help -help_petsc gives PETSc's own list as well, first. */
+static PetscBool TakeHelp(int *argc, char **argv)
+{
+  PetscBool found = PETSC_FALSE, petsc = PETSC_FALSE;
+  int       k, m = 1;
+
+  for (k = 1; k < *argc; k++)
+    if (!strcmp(argv[k], "-help_petsc")) petsc = PETSC_TRUE;
+  if (petsc) return PETSC_FALSE;
+  for (k = 1; k < *argc; k++) {
+    if (!strcmp(argv[k], "-help") || !strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) found = PETSC_TRUE;
+    else argv[m++] = argv[k];
+  }
+  *argc   = m;
+  argv[m] = NULL;
+  return found;
 }
 
 int main(int argc, char **argv)
 {
-  PetscErrorCode ierr;
+  PetscErrorCode  ierr;
+  const PetscBool ours = TakeHelp(&argc, argv);
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  if (ours) {
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s", help));
+    PetscCall(PetscOptionsSetValue(NULL, "-help", NULL));
+  }
   PetscCall(InputErrorsInstall());
   ierr = Main();
   if (ierr && InputErrorRaised()) { /* the one line is printed: no banner, status 1 */

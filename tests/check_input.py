@@ -26,6 +26,7 @@ CASES = [  # extra options, expected status, pattern that must be in the output,
     (['-sph_cfl', '2'], 1, r'^sphwave: error: -sph_cfl 2\.? must be in \(0, 1\]', False),
     (['-sph_dx', '-1'], 1, r'^sphwave: error: .*-sph_dx', False),
     (['-sph_cfl', '2', '-debug'], None, r'PETSC ERROR', True),
+    (['-output_dir', os.path.join(os.path.abspath(__file__), 'out')], 1, r'^sphwave: error: mkdir\(.*\) failed: Not a directory', False),
     (['-sph_dxx', '0.01', '-options_left'], 0, r'sphwave: warning: option -sph_dxx was not read by anything \(did you mean -sph_dx\?\)', True),
 ]
 fails = []
@@ -48,6 +49,20 @@ for extra, status, pattern, banner in CASES:
         with open(keep, 'w') as f:
             f.write('{"earlier": "run"}\n')
     print(f'{what}: exit {run.returncode}: ' + (re.search(pattern, out, re.M).group(0) if re.search(pattern, out, re.M) else '?'))
+# -help: sphwave's options first, true defaults, <none> for empty lists
+run = subprocess.run([mpiexec, '-n', '1', sphwave, '-help', '-scene', 'flume'], capture_output=True, text=True, timeout=120)
+out = run.stdout + run.stderr
+lines = [l for l in out.splitlines() if re.match(r'\s+-[a-z]', l)]
+if run.returncode != 0 or not lines or not lines[0].lstrip().startswith('-sph_'):
+    fails.append(f'-help: exit {run.returncode}, first option line {lines[0] if lines else None!r} is not one of sphwave\'s')
+if not re.search(r'-obstacle_rect <none>', out) or not re.search(r'-gauge_x <none>', out):
+    fails.append('-help: the empty lists (-obstacle_rect, -gauge_x) do not show <none>')
+if re.search(r'e-3\d\d', out):
+    fails.append('-help shows an uninitialised default (e-3xx)')
+if 'sphwave -help -help_petsc' not in out:
+    fails.append('-help does not say how to list PETSc\'s own options')
+print(f'-help: {len(lines)} option lines, the first {lines[0].strip()[:40] if lines else None!r}')
+
 # -dry_run: the plan, and nothing written
 plan_dir = os.path.join(work, 'input_dry_run')
 if os.path.exists(plan_dir):

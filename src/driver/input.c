@@ -13,8 +13,8 @@ static PetscBool IsInputError(PetscErrorCode n)
            : PETSC_FALSE;
 }
 
-/* The first report of an input error prints its message once per communicator; the reports of the callers it
-   passes through print nothing. A check on one rank only (PETSC_COMM_SELF off rank 0) keeps PETSc's report so
+/* The first report of the first input error prints its message once per communicator; the reports of the callers
+   it passes through print nothing. A check on one rank only (PETSC_COMM_SELF off rank 0) keeps PETSc's report so
    the message is not lost. */
 static PetscErrorCode OneLine(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
@@ -28,6 +28,7 @@ static PetscErrorCode OneLine(MPI_Comm comm, int line, const char *fun, const ch
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &wrank);
   if (rank == 0 && size == 1 && wrank != 0) return PetscTraceBackErrorHandler(comm, line, fun, file, n, p, mess, ctx);
+  if (input_error) return n; /* the first one is the cause; later ones (a collective check of a rank's failure) repeat it */
   input_error = PETSC_TRUE;
   if (rank == 0) {
     fprintf(stderr, "sphwave: error: %s\n", mess ? mess : "bad input");
