@@ -35,6 +35,7 @@ PetscReal      WavemakerFace(const Wavemaker *wm, PetscReal t, PetscReal y);
 PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscInt body, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink);
 /* Fluid beyond the first row (half a spacing in) of any of the n solids has gone through it. */
 PetscBool      SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal x, PetscReal y);
-/* Reads the obstacles: -obstacle_rect x0,y0,x1,y1[,...] and -obstacle_poly1 .. -obstacle_poly8 x,y,x,y,... */
-PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon *polys, PetscInt maxn);
+/* Reads the obstacles: -obstacle_rect x0,y0,x1,y1[,...] and -obstacle_poly1 .. -obstacle_poly8 x,y,x,y,...; every
+   vertex must lie in the tank, box = x0, x1, y0, y1 (m). */
+PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], PetscInt *n, SPHPolygon *polys, PetscInt maxn);
 #endif

@@ -37,6 +37,8 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s", (double)pr->interval);
   PetscCheck(pr->nprobe % 2 == 0, pr->comm, PETSC_ERR_ARG_WRONG, "-probe_xy takes x,y pairs (m); got %" PetscInt_FMT " numbers", pr->nprobe);
   pr->nprobe /= 2;
+  for (PetscInt q = 0; q < pr->nprobe; q++)
+    PetscCheck(pr->pxy[2 * q] >= sc->lo[0] && pr->pxy[2 * q] <= sc->hi[0] && pr->pxy[2 * q + 1] >= sc->lo[1] && pr->pxy[2 * q + 1] <= sc->hi[1], pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-probe_xy point %" PetscInt_FMT " (%g, %g) m is outside the domain [%g, %g] x [%g, %g] m", q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], (double)sc->lo[0], (double)sc->hi[0], (double)sc->lo[1], (double)sc->hi[1]);
   for (PetscInt g = 0; g < pr->ngauge; g++)
     PetscCheck(pr->gx[g] > sc->lo[0] && pr->gx[g] < sc->hi[0], pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-gauge_x %g is outside the domain (%g, %g) m", (double)pr->gx[g], (double)sc->lo[0], (double)sc->hi[0]);
   if (pr->ngauge) {

@@ -101,7 +101,10 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
   TankSetExtent(&c->tank, par, scene);
   PetscCall(SceneAddBody(comm, scene, "endwall", PETSC_FALSE, &c->tank.endwall_body)); /* the wall the surge hits */
   c->dx = par->dx;
-  PetscCall(SolidObstaclesFromOptions(comm, &c->nobst, c->obst, DAMBREAK_MAX_OBSTACLES));
+  {
+    const PetscReal box[4] = {0, c->tank.length, 0, c->tank.height};
+    PetscCall(SolidObstaclesFromOptions(comm, box, &c->nobst, c->obst, DAMBREAK_MAX_OBSTACLES));
+  }
   for (PetscInt o = 0; o < c->nobst; o++) {
     char      name[32];
     PetscReal clear = PETSC_MAX_REAL;

@@ -267,7 +267,9 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   }
   PetscCall(WavemakerFromOptions(comm, c->depth, par->g, &c->wm));
   scene->paddle_body = SPH_NO_BODY;
-  if (c->wm.type != WAVEMAKER_NONE) {
+  if (c->wm.type != WAVEMAKER_NONE) { /* the paddle's forward reach (at most the full stroke) stays clear of the beach or the far wall */
+    const PetscReal limit = has_toe ? toe : c->tank.length;
+    PetscCheck(c->wm.stroke + 2.0 * par->h < limit, comm, PETSC_ERR_ARG_OUTOFRANGE, "The wavemaker's stroke %g m would take the paddle to within 2h of %s at x = %g m: lower -wavemaker_height, -wavemaker_stroke or -wavemaker_hd, or move it farther", (double)c->wm.stroke, has_toe ? "the beach toe (-beach_toe)" : "the far wall (-tank_length)", (double)limit);
     PetscCall(SceneAddBody(comm, scene, "paddle", PETSC_TRUE, &scene->paddle_body));
     scene->motion = FlumeMotion;
     scene->paddle = FlumePaddle;
@@ -297,7 +299,10 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
     scene->beach_toe   = toe;
     scene->beach_slope = 1.0 / cot;
   }
-  PetscCall(SolidObstaclesFromOptions(comm, &nobst, &c->solid[c->nsolid], FLUME_MAX_SOLIDS - c->nsolid));
+  {
+    const PetscReal box[4] = {0, c->tank.length, 0, c->tank.height};
+    PetscCall(SolidObstaclesFromOptions(comm, box, &nobst, &c->solid[c->nsolid], FLUME_MAX_SOLIDS - c->nsolid));
+  }
   for (PetscInt o = 0; o < nobst; o++) {
     char name[32];
     PetscCall(PetscSNPrintf(name, sizeof(name), "obstacle%" PetscInt_FMT, o + 1));

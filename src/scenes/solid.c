@@ -116,7 +116,7 @@ PetscBool SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal 
   return PETSC_FALSE;
 }
 
-PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon *polys, PetscInt maxn)
+PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], PetscInt *n, SPHPolygon *polys, PetscInt maxn)
 {
   PetscReal v[2 * SPH_POLY_MAX];
   PetscInt  nv;
@@ -163,5 +163,8 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, PetscInt *n, SPHPolygon 
     (*n)++;
   }
   PetscOptionsEnd();
+  for (PetscInt o = 0; o < *n; o++)
+    for (int k = 0; k < polys[o].n; k++)
+      PetscCheck(polys[o].x[k] >= box[0] && polys[o].x[k] <= box[1] && polys[o].y[k] >= box[2] && polys[o].y[k] <= box[3], comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacle %" PetscInt_FMT " (-obstacle_rect, then -obstacle_poly1..8 in order) has a corner at (%g, %g) m, outside the tank [%g, %g] x [%g, %g] m", o + 1, (double)polys[o].x[k], (double)polys[o].y[k], (double)box[0], (double)box[1], (double)box[2], (double)box[3]);
   PetscFunctionReturn(0);
 }
