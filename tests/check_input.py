@@ -54,6 +54,15 @@ for extra, status, pattern, banner in CASES:
         with open(keep, 'w') as f:
             f.write('{"earlier": "run"}\n')
     print(f'{what}: exit {run.returncode}: ' + (re.search(pattern, out, re.M).group(0) if re.search(pattern, out, re.M) else '?'))
+# warnings, and the run goes on: a depth and a solitary wave of under 5 spacings
+run = subprocess.run([mpiexec, '-n', '1', sphwave, '-options_file', os.path.join(root, 'input', 'breaking.opts'), '-sph_dx', '0.06',
+                      '-dry_run', '-output_dir', os.path.join(work, 'input_warn')], capture_output=True, text=True, timeout=120)
+out = run.stdout + run.stderr
+for pat in [r"^sphwave: warning: the depth H = [0-9.]+ m is 4 particle spacings", r"^sphwave: warning: the solitary wave's height [0-9.]+ m is 4 particle spacings"]:
+    if run.returncode != 0 or not re.search(pat, out, re.M):
+        fails.append(f'coarse breaking.opts: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
+print('coarse breaking.opts: ' + ' | '.join(l for l in out.splitlines() if 'warning' in l))
+
 # -help: sphwave's options first, true defaults, <none> for empty lists
 run = subprocess.run([mpiexec, '-n', '1', sphwave, '-help', '-scene', 'flume'], capture_output=True, text=True, timeout=120)
 out = run.stdout + run.stderr

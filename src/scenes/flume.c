@@ -266,6 +266,11 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
     scene->initial_velocity = FlumeInitialVelocity;
   }
   PetscCall(WavemakerFromOptions(comm, c->depth, par->g, &c->wm));
+  { /* a solitary wave is all crest: its height must be resolved (periodic waves of a fraction of a spacing in height
+       are right to within 10 % at 20 spacings per depth, input/piston.opts) */
+    const PetscReal Hw = c->sol_H > 0 ? c->sol_H : (c->wm.type != WAVEMAKER_NONE && c->wm.stroke_type == STROKE_SOLITARY ? c->wm.height : 0);
+    if (Hw > 0 && Hw < 5.0 * dx) PetscCall(PetscPrintf(comm, "sphwave: warning: the solitary wave's height %g m is %.2g particle spacings (-sph_dx %g); at least 5 are needed to resolve it\n", (double)Hw, (double)(Hw / dx), (double)dx));
+  }
   scene->paddle_body = SPH_NO_BODY;
   if (c->wm.type != WAVEMAKER_NONE) { /* the paddle's forward reach (at most the full stroke) stays clear of the beach or the far wall */
     const PetscReal limit = has_toe ? toe : c->tank.length;
