@@ -17,18 +17,16 @@ static PetscErrorCode Main(void)
   PetscCall(PetscOptionsHasHelp(NULL, &has_help));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-dry_run", &dry, NULL)); /* print the plan and stop */
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
-  if (dry && !has_help) {
-    Probes pr; /* the measurement options are read too, so a typo among them is caught */
-    PetscCall(ProbesSetFromOptions(sim->comm, &sim->par, &sim->scene, &pr));
-    PetscCall(ProbesDestroy(&pr));
-    PetscCall(InputCheckUnusedOptions(sim->comm));
-    PetscCall(SimPlan(sim));
-  } else if (!has_help) PetscCall(SimRun(sim));
-  else { /* list the measurement options too */
+  if (has_help || dry) { /* the measurement options too: listed by -help, checked for typos by -dry_run */
     Probes pr;
     PetscCall(ProbesSetFromOptions(sim->comm, &sim->par, &sim->scene, &pr));
     PetscCall(ProbesDestroy(&pr));
   }
+  if (has_help) { /* nothing to run */
+  } else if (dry) {
+    PetscCall(InputCheckUnusedOptions(sim->comm));
+    PetscCall(SimPlan(sim));
+  } else PetscCall(SimRun(sim));
   PetscCall(SimDestroy(&sim));
   if (has_help) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\nPETSc's own options (solvers, logging, debugging): sphwave -help -help_petsc\n"));
   PetscFunctionReturn(0);

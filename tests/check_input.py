@@ -31,6 +31,7 @@ CASES = [  # extra options, expected status, pattern that must be in the output,
     (['-scene', 'flume', '-tank_length', '1', '-tank_depth', '0.1', '-wavemaker', 'piston', '-wavemaker_period', '1',
       '-wavemaker_stroke', '0.09', '-beach_toe', '0.1'], 1, r"^sphwave: error: The wavemaker's stroke 0\.09 m would take the paddle to within 2h of the beach toe", False),
     (['-sph_cfl', '2', '-debug'], None, r'PETSC ERROR', True),
+    (['-sph_max_density_dev', '0.001', '-dry_run'], None, r'-dry_run: The run failed at step \d+', True),  # no plan, and not status 0
     (['-output_dir', os.path.join(os.path.abspath(__file__), 'out')], 1, r'^sphwave: error: mkdir\(.*\) failed: Not a directory', False),
     (['-sph_dxx', '0.01', '-options_left'], 0, r'sphwave: warning: option -sph_dxx was not read by anything \(did you mean -sph_dx\?\)', True),
 ]
@@ -54,11 +55,12 @@ for extra, status, pattern, banner in CASES:
         with open(keep, 'w') as f:
             f.write('{"earlier": "run"}\n')
     print(f'{what}: exit {run.returncode}: ' + (re.search(pattern, out, re.M).group(0) if re.search(pattern, out, re.M) else '?'))
-# warnings, and the run goes on: a depth and a solitary wave of under 5 spacings
+# warnings, and the run goes on: a depth and a solitary wave of under 5 spacings, a slow sound speed
 run = subprocess.run([mpiexec, '-n', '1', sphwave, '-options_file', os.path.join(root, 'input', 'breaking.opts'), '-sph_dx', '0.06',
-                      '-dry_run', '-output_dir', os.path.join(work, 'input_warn')], capture_output=True, text=True, timeout=120)
+                      '-sph_bcoef', '100', '-dry_run', '-output_dir', os.path.join(work, 'input_warn')], capture_output=True, text=True, timeout=120)
 out = run.stdout + run.stderr
-for pat in [r"^sphwave: warning: the depth H = [0-9.]+ m is 4 particle spacings", r"^sphwave: warning: the solitary wave's height [0-9.]+ m is 4 particle spacings"]:
+for pat in [r"^sphwave: warning: the depth H = [0-9.]+ m is 4 particle spacings", r"^sphwave: warning: the solitary wave's height [0-9.]+ m is 4 particle spacings",
+            r"^sphwave: warning: the sound speed c0 = [0-9.]+ m/s is below 10 times the free-fall speed"]:
     if run.returncode != 0 or not re.search(pat, out, re.M):
         fails.append(f'coarse breaking.opts: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
 print('coarse breaking.opts: ' + ' | '.join(l for l in out.splitlines() if 'warning' in l))

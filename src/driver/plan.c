@@ -2,18 +2,25 @@
 #include <sys/resource.h>
 #include "sph_sim.h"
 
-/* Wall seconds per step, from a few steps of the laid scene (which is then discarded). */
+/* Wall seconds per step, from n steps of the laid scene after a first one that also allocates (the scene is then
+   discarded). A scene that fails within them is an error with the failure's message: no plan for a run that
+   cannot start. */
 static PetscErrorCode TimeSteps(Sim *sim, PetscInt n, PetscReal *per_step, PetscReal *dt)
 {
   PetscLogDouble t0, t1;
 
   PetscFunctionBeginUser;
-  PetscCall(SimStep(sim)); /* the first step also allocates */
+  PetscCall(SimStep(sim));
   PetscCallMPI(MPI_Barrier(sim->comm));
   PetscCall(PetscTime(&t0));
   for (PetscInt k = 0; k < n && sim->fault.cause == SPH_HEALTHY; k++) PetscCall(SimStep(sim));
   PetscCallMPI(MPI_Barrier(sim->comm));
   PetscCall(PetscTime(&t1));
+  if (sim->fault.cause != SPH_HEALTHY) {
+    char msg[1024];
+    PetscCall(SimFaultMessage(sim, msg, sizeof(msg)));
+    SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "-dry_run: %s", msg);
+  }
   *per_step = (PetscReal)(t1 - t0) / n;
   *dt       = sim->dt;
   PetscFunctionReturn(0);
