@@ -72,4 +72,53 @@ static inline __attribute__((always_inline)) void CellListForEachBoundaryFluidPa
     }
   }
 }
+
+/* One neighbour of the ordered loop: its global id, slot and offset. */
+typedef struct {
+  PetscInt64 gid;
+  PetscInt   j;
+  PetscReal  dx, dy, r2;
+} SPHNeighbour;
+
+/* The reproducible mode's loop: for every owned particle i (only the boundary ones with boundary_only), each
+   neighbour j closer than sqrt(rc2) from i's side only (full stencil; a boundary i meets only fluid), in ascending
+   global id, so that i's sums are added in the same order whichever rank owns i and whatever the local order.
+   gid: per slot; buf: room for CellListStencilMax(cl) neighbours. */
+static inline __attribute__((always_inline)) void CellListForEachNeighbourInOrder(const CellList *cl, const PetscInt64 *gid, SPHNeighbour *buf, PetscReal rc2, int boundary_only, void *ctx, SPHPairFn fn)
+{
+  const PetscInt   gx = cl->gx, gy = cl->gy;
+  const PetscReal *x = cl->x, *y = cl->y;
+  const PetscInt  *src = cl->src, *start = cl->start, *fend = cl->fend, nowned = cl->nowned;
+
+  for (PetscInt cj = 0; cj < gy; cj++) {
+    for (PetscInt ci = 0; ci < gx; ci++) {
+      const PetscInt c = ci + gx * cj;
+      if (!cl->nown[c]) continue;
+      for (PetscInt i = boundary_only ? fend[c] : start[c]; i < start[c + 1]; i++) {
+        if (src[i] >= nowned) continue;
+        const PetscReal xi = x[i], yi = y[i];
+        const int       fluid = i < fend[c];
+        PetscInt        n = 0;
+        for (PetscInt dj = cj - 1; dj <= cj + 1; dj++) {
+          if (dj < 0 || dj >= gy) continue;
+          for (PetscInt di = ci - 1; di <= ci + 1; di++) {
+            if (di < 0 || di >= gx) continue;
+            const PetscInt d = di + gx * dj, jend = fluid ? start[d + 1] : fend[d];
+            for (PetscInt j = start[d]; j < jend; j++) {
+              const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+              if (r2 < rc2 && j != i) buf[n++] = (SPHNeighbour){gid[j], j, dx, dy, r2};
+            }
+          }
+        }
+        for (PetscInt a = 1; a < n; a++) { /* insertion sort: a few dozen neighbours */
+          const SPHNeighbour t = buf[a];
+          PetscInt           b = a;
+          for (; b > 0 && buf[b - 1].gid > t.gid; b--) buf[b] = buf[b - 1];
+          buf[b] = t;
+        }
+        for (PetscInt a = 0; a < n; a++) fn(ctx, i, buf[a].j, buf[a].dx, buf[a].dy, buf[a].r2);
+      }
+    }
+  }
+}
 #endif

@@ -42,10 +42,12 @@ static inline PetscInt DecompCellIndex(PetscReal s, PetscInt n)
   return (PetscInt)c;
 }
 
-/* Ghost exchange. A ghost carries every field the table marks SPH_FIELD_GHOST, packed into one record of
-   recsize bytes (layout from the table at HaloCreate). */
+/* Ghost exchange. A ghost carries every field the table marks with one of the flags HaloCreate was given
+   (SPH_FIELD_GHOST, and SPH_FIELD_ORDER in the reproducible mode), packed into one record of recsize bytes (layout
+   from the table at HaloCreate). */
 typedef struct {
   MPI_Comm     comm;              /* private duplicate: halo tags never meet anybody else's */
+  PetscInt     fields;            /* SPH_FIELD_* flags of the fields a ghost carries */
   PetscInt     nsend[9], nrecv[9];
   size_t       recsize, recoff[SPH_MAX_FIELDS]; /* record size, offset of each ghost field in it */
   PetscInt     cap_send, cap_recv;
@@ -58,7 +60,7 @@ typedef struct {
   PetscReal    radius;            /* ghost radius: 2h + skin/2 */
 } Halo;
 
-PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, Halo *halo);
+PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, PetscInt fields, Halo *halo);
 PetscErrorCode HaloDestroy(Halo *halo);
 /* Sends copies of owned particles within radius of each neighbour's box; afterwards halo->ghost holds nghost. */
 PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *own);
@@ -89,6 +91,8 @@ PetscErrorCode CellListDestroy(CellList *cl);
 /* Counting sort of n owned particles (x interleaved, kinds kind) and ng ghosts (xg, kindg) into cl. NULL kinds:
    every particle counts as fluid (no pair is skipped). */
 PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg);
+/* The most particles in any cell's 3 x 3 block: a bound on the neighbours of one particle. */
+PetscInt       CellListStencilMax(const CellList *cl);
 
 /* After HaloExchange and CellListBuild: nc values per slot (byslot[nc s + c]) of every owned particle sent to its
    ghosts on the neighbours, written into their ghost slots. For quantities computed from the sums (kernel

@@ -20,6 +20,7 @@ typedef struct {
   PetscReal visc_boundary; /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
   PetscReal delta;      /* density diffusion (Molteni & Colagrossi); 0: off, the seed's scheme */
   PetscBool delta_hydrostatic; /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */
+  PetscBool reproducible; /* each sum one-sided in global-id order: bitwise the same at any rank count */
   PetscBool kgc;        /* kernel gradient correction in the momentum equation (Bonet & Lok); off: the seed */
   /* boundaries */
   PetscInt  wall_rows;  /* rows of fixed boundary particles */

@@ -26,8 +26,9 @@ typedef struct {
   PetscInt   *body; /* index of the solid it belongs to, or SPH_NO_BODY */
 } ParticleView;
 
-/* What reads a field: its ghost copies (the sums read it on neighbouring ranks), snapshots, checkpoints. */
-enum { SPH_FIELD_GHOST = 1, SPH_FIELD_SNAPSHOT = 2, SPH_FIELD_CHECKPOINT = 4 };
+/* What reads a field: its ghost copies (the sums read it on neighbouring ranks), snapshots, checkpoints, and the
+   ghost copies of the reproducible mode only (the global id that orders each particle's sum). */
+enum { SPH_FIELD_GHOST = 1, SPH_FIELD_SNAPSHOT = 2, SPH_FIELD_CHECKPOINT = 4, SPH_FIELD_ORDER = 8 };
 
 typedef struct {
   const char   *name;     /* DMSwarm field name */

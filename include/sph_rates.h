@@ -4,6 +4,7 @@
 #define SPHWAVE_RATES_H
 #include "sph_params.h"
 #include "sph_parallel.h"
+#include "sph_pairloop.h"
 #include "sph_iact.h"
 
 /* Per cell-list slot: what the sums read and what they accumulate. */
@@ -14,10 +15,17 @@ typedef struct {
   PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
   PetscInt   Wcap;
   PetscReal *wall; /* wall extrapolation: num, den per slot, then the density per slot (-sph_boundary_extrapolate) */
+  /* the reproducible mode (-sph_reproducible): global id per slot and one particle's sorted neighbours */
+  PetscBool     ordered;
+  PetscInt64   *gid;
+  SPHNeighbour *nbr;
+  PetscInt      nbrcap;
 } SPHSlots;
 
 PetscErrorCode SPHSlotsDestroy(SPHSlots *S);
-/* Copies velocity, density, mass and kind of every slot's particle (owned from own, ghosts from ghost). */
+/* Copies velocity, density, mass and kind of every slot's particle (owned from own, ghosts from ghost), and with
+   S->ordered its global id (the ghosts must carry SPH_FIELD_ORDER). With S->ordered every sum below is taken
+   one-sided in ascending global id. */
 PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
 /* Wall extrapolation (-sph_boundary_extrapolate): the density of every owned boundary slot from the pressure of
    the fluid around it (sph_iact_wall), into S->wall + 2 cap (owned fluid slots keep theirs there); after the

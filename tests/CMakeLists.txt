@@ -156,6 +156,16 @@ endforeach()
 add_test(NAME flume_ranks_compare COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/compare_records.py ${RUNDIR}/flume_ranks_np1 ${RUNDIR}/flume_ranks_np3 --rtol 1e-8)
 set_tests_properties(flume_ranks_compare PROPERTIES LABELS quick FIXTURES_REQUIRED "flrk1;flrk3" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
+# -sph_reproducible: the particle state bit for bit the same at 1, 2, 3 and 4 ranks over 2000 dam-break steps
+# (diffusion, viscosity, extrapolated walls), and at 1 and 3 ranks over 200 steps of the flume above (a moving
+# piston, a beach, obstacles and the kernel correction of -sph_kgc).
+add_test(NAME reproducible_dambreak COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.py
+         ${SPHWAVE} ${RUNDIR}/reproducible_dambreak --ranks 1,2,3,4 --steps 2000)
+set_tests_properties(reproducible_dambreak PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
+add_test(NAME reproducible_flume COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.py
+         ${SPHWAVE} ${RUNDIR}/reproducible_flume --ranks 1,3 --steps 200 --opts none --options ${FLUME_RANKS} -sph_kgc)
+set_tests_properties(reproducible_flume PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
+
 # Solitary wave by Goring's piston (H/d = 0.2, d/dx = 20): crest speed within 3 % of sqrt(g(d + H)), height
 # within 10 % of H after 10 depths of travel.
 add_test(NAME solitary_goring_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}

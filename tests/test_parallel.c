@@ -44,7 +44,7 @@ START_TEST(neighbours_match_brute_force)
 
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, NULL, NULL, &dec) == 0);
-  ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
+  ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, SPH_FIELD_GHOST, &halo) == 0);
   ck_assert(CellListCreate(&dec, halo.radius, rc, &cl) == 0);
   /* the same global set on every rank: random points, points exactly on every rank-box corner, and points up to
      skin/2 outside their owner's box (drift since the last migration) */
@@ -150,7 +150,7 @@ START_TEST(rates_match_all_pairs)
   par.dx = h / 1.3; par.h = h; par.rho0 = 1000; par.gamma = 7; par.H = 0.3; par.B = 200 * 1000 * 9.81 * 0.3 / 7; par.c0 = PetscSqrtReal(200 * 9.81 * 0.3);
   par.visc_boundary = 0.5;
   ck_assert(DecompCreate(PETSC_COMM_WORLD, lo, hi, rc + skin, NULL, NULL, &dec) == 0);
-  ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, &halo) == 0);
+  ck_assert(HaloCreate(PETSC_COMM_WORLD, rc + 0.5 * skin, SPH_FIELD_GHOST, &halo) == 0);
   ck_assert(CellListCreate(&dec, halo.radius, rc, &cl) == 0);
   srand(2718); /* the same global set on every rank, as dense as a lattice of spacing dx */
   for (PetscInt p = 0; p < N; p++) {

@@ -75,3 +75,16 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
   }
   PetscFunctionReturn(0);
 }
+
+PetscInt CellListStencilMax(const CellList *cl)
+{
+  PetscInt best = 0;
+  for (PetscInt cj = 0; cj < cl->gy; cj++)
+    for (PetscInt ci = 0; ci < cl->gx; ci++) {
+      PetscInt n = 0;
+      for (PetscInt dj = PetscMax(cj - 1, 0); dj <= PetscMin(cj + 1, cl->gy - 1); dj++)
+        for (PetscInt di = PetscMax(ci - 1, 0); di <= PetscMin(ci + 1, cl->gx - 1); di++) n += cl->start[di + cl->gx * dj + 1] - cl->start[di + cl->gx * dj];
+      best = PetscMax(best, n);
+    }
+  return best;
+}

@@ -3,15 +3,16 @@
 #include <string.h>
 #include "sph_parallel.h"
 
-PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, Halo *halo)
+PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, PetscInt fields, Halo *halo)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(halo, sizeof(*halo)));
   PetscCallMPI(MPI_Comm_dup(comm, &halo->comm));
   halo->radius = radius;
+  halo->fields = fields;
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *f = &SPHParticleFields[k];
-    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    if (!(f->flags & halo->fields)) continue;
     halo->recoff[k] = halo->recsize;
     halo->recsize += ParticleFieldSize(f);
   }
@@ -55,7 +56,7 @@ static inline void PackRecord(const Halo *halo, const ParticleView *P, PetscInt 
 {
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *f = &SPHParticleFields[k];
-    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    if (!(f->flags & halo->fields)) continue;
     const size_t sz = ParticleFieldSize(f);
     memcpy(rec + halo->recoff[k], (const char *)ParticleFieldArray(P, f) + (size_t)p * sz, sz);
   }
@@ -65,7 +66,7 @@ static inline void UnpackRecord(const Halo *halo, const char *rec, ParticleView 
 {
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *f = &SPHParticleFields[k];
-    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    if (!(f->flags & halo->fields)) continue;
     const size_t sz = ParticleFieldSize(f);
     memcpy((char *)ParticleFieldArray(P, f) + (size_t)p * sz, rec + halo->recoff[k], sz);
   }
@@ -81,7 +82,7 @@ static PetscErrorCode ReserveGhosts(Halo *halo, PetscInt n)
   halo->cap_ghost = n + n / 4 + 64;
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *f = &SPHParticleFields[k];
-    if (!(f->flags & SPH_FIELD_GHOST)) continue;
+    if (!(f->flags & halo->fields)) continue;
     PetscCall(PetscFree(*ParticleFieldSlot(&halo->ghost, f)));
     PetscCall(PetscMalloc((size_t)halo->cap_ghost * ParticleFieldSize(f), ParticleFieldSlot(&halo->ghost, f)));
   }

@@ -9,6 +9,22 @@ PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
   PetscCall(PetscFree2(S->part, S->rate));
   PetscCall(PetscFree(S->L));
   PetscCall(PetscFree(S->wall));
+  PetscCall(PetscFree(S->gid));
+  PetscCall(PetscFree(S->nbr));
+  PetscFunctionReturn(0);
+}
+
+/* Room for the neighbours of any one particle of this cell list, and the ordering ids of every slot. */
+static PetscErrorCode ReserveOrdered(SPHSlots *S, const CellList *cl)
+{
+  const PetscInt need = CellListStencilMax(cl);
+
+  PetscFunctionBeginUser;
+  if (need > S->nbrcap) {
+    PetscCall(PetscFree(S->nbr));
+    S->nbrcap = need + need / 4 + 16;
+    PetscCall(PetscMalloc1(S->nbrcap, &S->nbr));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -17,8 +33,18 @@ PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleVie
   PetscFunctionBeginUser;
   if (cl->n > S->cap) { /* grown only when the counts grow */
     PetscCall(PetscFree2(S->part, S->rate));
+    PetscCall(PetscFree(S->gid));
     S->cap = cl->cap;
     PetscCall(PetscMalloc2(S->cap, &S->part, S->cap, &S->rate));
+    if (S->ordered) PetscCall(PetscMalloc1(S->cap, &S->gid));
+  }
+  if (S->ordered) {
+    PetscCheck(cl->n == cl->nowned || ghost->gid, PETSC_COMM_SELF, PETSC_ERR_ORDER, "The reproducible mode needs the ghosts' global ids (HaloCreate with SPH_FIELD_ORDER)");
+    for (PetscInt s = 0; s < cl->n; s++) {
+      const PetscInt q = cl->src[s];
+      S->gid[s]        = q < cl->nowned ? own->gid[q] : ghost->gid[q - cl->nowned];
+    }
+    PetscCall(ReserveOrdered(S, cl));
   }
   for (PetscInt s = 0; s < cl->n; s++) {
     const PetscInt      q = cl->src[s];
@@ -63,7 +89,14 @@ typedef struct {
     RatesCtx *c = (RatesCtx *)ctx; \
     sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, &c->rate[i], &c->rate[j], VISC, DIFF, KGC); \
   } \
-  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { CellListForEachPair(cl, rc2, c, Pair##NAME); }
+  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { CellListForEachPair(cl, rc2, c, Pair##NAME); } \
+  static inline __attribute__((always_inline)) void OneSided##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2) \
+  { \
+    RatesCtx *c = (RatesCtx *)ctx; \
+    SPHRate   unused = {0, 0, 0, 0}; \
+    sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, &c->rate[i], &unused, VISC, DIFF, KGC); \
+  } \
+  static void Ordered##NAME(const CellList *cl, const SPHSlots *S, PetscReal rc2, RatesCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSided##NAME); }
 SPH_SUMS(Inviscid, 0, 0, 0)
 SPH_SUMS(Viscous, 1, 0, 0)
 SPH_SUMS(InviscidMC, 0, 1, 0)
@@ -92,6 +125,7 @@ static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i
 }
 
 static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachBoundaryFluidPair(cl, rc2, c, PairWall); }
+static void OrderedWall(const CellList *cl, const SPHSlots *S, PetscReal rc2, WallCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 1, c, PairWall); }
 
 PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
 {
@@ -112,7 +146,8 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
   c.h    = par->h;
   c.f[0] = f[0];
   c.f[1] = f[1];
-  SumsWall(cl, 4.0 * par->h * par->h, &c);
+  if (S->ordered) OrderedWall(cl, S, 4.0 * par->h * par->h, &c);
+  else SumsWall(cl, 4.0 * par->h * par->h, &c);
   rho = S->wall + 2 * S->Wcap;
   for (PetscInt q = 0; q < cl->nowned; q++) {
     const PetscInt s = cl->slot[q];
@@ -142,6 +177,15 @@ static inline __attribute__((always_inline)) void PairCorrection(void *ctx, Pets
 
 static void SumsCorrection(const CellList *cl, PetscReal rc2, CorrCtx *c) { CellListForEachPair(cl, rc2, c, PairCorrection); }
 
+static inline __attribute__((always_inline)) void OneSidedCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  CorrCtx  *c = (CorrCtx *)ctx;
+  PetscReal Mj[3] = {0, 0, 0}, Gj = 0;
+  sph_iact_correction(c->h, &c->part[i], &c->part[j], dx, dy, r2, &c->M[3 * i], Mj, &c->G[i], &Gj);
+}
+
+static void OrderedCorrection(const CellList *cl, const SPHSlots *S, PetscReal rc2, CorrCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSidedCorrection); }
+
 PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par)
 {
   CorrCtx c;
@@ -157,7 +201,8 @@ PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHPa
   c.M    = S->L;
   c.G    = S->L + 3 * S->Lcap;
   PetscCall(PetscArrayzero(S->L, 4 * S->Lcap));
-  SumsCorrection(cl, 4.0 * par->h * par->h, &c);
+  if (S->ordered) OrderedCorrection(cl, S, 4.0 * par->h * par->h, &c);
+  else SumsCorrection(cl, 4.0 * par->h * par->h, &c);
   for (PetscInt q = 0; q < cl->nowned; q++) {
     const PetscInt s = cl->slot[q];
     sph_correction_finish(&S->L[3 * s], c.G[s], &S->part[s], par->h);
@@ -183,6 +228,9 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   static void (*const sums[2][2][3])(const CellList *, PetscReal, RatesCtx *) = {
     {{SumsInviscid, SumsInviscidMC, SumsInviscidMCH}, {SumsViscous, SumsViscousMC, SumsViscousMCH}},
     {{SumsInviscidK, SumsInviscidMCK, SumsInviscidMCHK}, {SumsViscousK, SumsViscousMCK, SumsViscousMCHK}}};
+  static void (*const ordered[2][2][3])(const CellList *, const SPHSlots *, PetscReal, RatesCtx *) = {
+    {{OrderedInviscid, OrderedInviscidMC, OrderedInviscidMCH}, {OrderedViscous, OrderedViscousMC, OrderedViscousMCH}},
+    {{OrderedInviscidK, OrderedInviscidMCK, OrderedInviscidMCHK}, {OrderedViscousK, OrderedViscousMCK, OrderedViscousMCHK}}};
   RatesCtx        c;
   const PetscReal rc2 = 4.0 * par->h * par->h;
   const int       visc = par->alpha > 0 || par->beta > 0, diff = par->delta > 0 ? (par->delta_hydrostatic ? 2 : 1) : 0;
@@ -198,6 +246,7 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   c.rate = S->rate;
   c.L    = S->L;
   SPHIactConstsSet(par, f, &c.k);
-  sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
+  if (S->ordered) ordered[par->kgc ? 1 : 0][visc][diff](cl, S, rc2, &c);
+  else sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
   PetscFunctionReturn(0);
 }
