@@ -56,4 +56,40 @@ static inline double sph_polygon_signed_distance(const SPHPolygon *P, double x, 
   }
   return sph_polygon_contains(P, x, y) ? -d : d;
 }
+/* Orientation of c about the line a-b: > 0 left, < 0 right. */
+static inline double sph_orient(double ax, double ay, double bx, double by, double cx, double cy) { return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax); }
+
+/* Whether the interiors of A and B meet (touching along an edge or at a corner does not count), and a point where
+   (*x, *y): edges that cross properly, a vertex of one strictly inside the other, or a point just inside an edge of
+   one that lies inside the other (identical or nested outlines). */
+static inline int sph_polygons_overlap(const SPHPolygon *A, const SPHPolygon *B, double *x, double *y)
+{
+  const SPHPolygon *P[2] = {A, B};
+  for (int k = 0; k < A->n; k++) {
+    const int ka = (k + 1) % A->n;
+    for (int l = 0; l < B->n; l++) {
+      const int    lb = (l + 1) % B->n;
+      const double o1 = sph_orient(A->x[k], A->y[k], A->x[ka], A->y[ka], B->x[l], B->y[l]), o2 = sph_orient(A->x[k], A->y[k], A->x[ka], A->y[ka], B->x[lb], B->y[lb]);
+      const double o3 = sph_orient(B->x[l], B->y[l], B->x[lb], B->y[lb], A->x[k], A->y[k]), o4 = sph_orient(B->x[l], B->y[l], B->x[lb], B->y[lb], A->x[ka], A->y[ka]);
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) {
+        const double t = o3 / (o3 - o4);
+        *x = A->x[k] + t * (A->x[ka] - A->x[k]);
+        *y = A->y[k] + t * (A->y[ka] - A->y[k]);
+        return 1;
+      }
+    }
+  }
+  for (int w = 0; w < 2; w++) {
+    const SPHPolygon *S = P[w], *O = P[1 - w];
+    const double      sgn = sph_polygon_area2(S) > 0 ? 1.0 : -1.0;
+    for (int k = 0; k < S->n; k++) {
+      const int    l = (k + 1) % S->n;
+      const double ex = S->x[l] - S->x[k], ey = S->y[l] - S->y[k], L = sqrt(ex * ex + ey * ey), eps = 1e-6 * L;
+      const double mx = 0.5 * (S->x[k] + S->x[l]) - sgn * ey / L * eps, my = 0.5 * (S->y[k] + S->y[l]) + sgn * ex / L * eps;
+      if (sph_polygon_signed_distance(O, S->x[k], S->y[k]) < -eps) { *x = S->x[k]; *y = S->y[k]; return 1; }
+      if (L > 0 && sph_polygon_contains(O, mx, my) && sph_polygon_signed_distance(O, mx, my) < -0.5 * eps) { *x = mx; *y = my; return 1; }
+    }
+  }
+  return 0;
+}
 #endif

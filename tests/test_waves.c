@@ -433,6 +433,49 @@ static double Rate(DensityFn rho, int xi, int yi, int x0, int x1, int y0, int y1
 /* The sum is Brookshaw's Laplacian halved (coef = 2 delta h c0 makes it delta h c0 Laplacian): for a density with
    a uniform Laplacian L the rate is L m/(2 rho0) at every interior particle, to the lattice sum's and the eta^2
    factor's ~1 % (a missing factor 2 or m_j/rho_j would show). */
+/* Overlap of two solids' interiors: crossing outlines, one inside the other, identical outlines and a corner of one
+   inside the other all overlap, in either orientation; rectangles that share an edge or a corner, or lie apart, do
+   not. */
+static SPHPolygon Rect(double x0, double y0, double x1, double y1, int ccw)
+{
+  SPHPolygon P = {4, {x0, x1, x1, x0}, {y0, y0, y1, y1}, {1, 1, 1, 1}};
+  if (!ccw) { /* the same corners clockwise */
+    P.x[1] = x0; P.y[1] = y1;
+    P.x[3] = x1; P.y[3] = y0;
+  }
+  return P;
+}
+
+START_TEST(geometry_overlap)
+{
+  double x, y;
+  for (int o = 0; o < 4; o++) {
+    const int        ca = o & 1, cb = o >> 1;
+    const SPHPolygon A = Rect(0, 0, 1, 1, ca);
+    SPHPolygon       B;
+    B = Rect(0.5, 0.5, 1.5, 1.5, cb); /* a corner inside */
+    ck_assert(sph_polygons_overlap(&A, &B, &x, &y) && sph_polygons_overlap(&B, &A, &x, &y));
+    B = Rect(0.25, -1, 0.75, 2, cb); /* a cross: no vertex inside the other */
+    ck_assert(sph_polygons_overlap(&A, &B, &x, &y));
+    ck_assert(x >= 0 && x <= 1 && y >= -1e-12 && y <= 1 + 1e-12);
+    B = Rect(0.2, 0.2, 0.4, 0.4, cb); /* nested */
+    ck_assert(sph_polygons_overlap(&A, &B, &x, &y) && sph_polygons_overlap(&B, &A, &x, &y));
+    B = Rect(0, 0, 1, 1, cb); /* identical */
+    ck_assert(sph_polygons_overlap(&A, &B, &x, &y));
+    B = Rect(0, 0, 0.5, 1, cb); /* inside, sharing three edges */
+    ck_assert(sph_polygons_overlap(&A, &B, &x, &y));
+    B = Rect(1, 0, 2, 1, cb); /* sharing an edge */
+    ck_assert(!sph_polygons_overlap(&A, &B, &x, &y) && !sph_polygons_overlap(&B, &A, &x, &y));
+    B = Rect(1, 1, 2, 2, cb); /* sharing a corner */
+    ck_assert(!sph_polygons_overlap(&A, &B, &x, &y));
+    B = Rect(1, 0.25, 2, 0.75, cb); /* against part of an edge */
+    ck_assert(!sph_polygons_overlap(&A, &B, &x, &y) && !sph_polygons_overlap(&B, &A, &x, &y));
+    B = Rect(3, 3, 4, 4, cb); /* apart */
+    ck_assert(!sph_polygons_overlap(&A, &B, &x, &y));
+  }
+}
+END_TEST
+
 START_TEST(diffusion_laplacian_magnitude)
 {
   const double L = 4e-4 * RHO0, expect = 0.5 * L / RHO0;
@@ -520,6 +563,7 @@ int main(void)
   tcase_add_test(tc, geometry_square);
   tcase_add_test(tc, geometry_signed_distance);
   tcase_add_test(tc, geometry_l_shape);
+  tcase_add_test(tc, geometry_overlap);
   tcase_add_test(tc, diffusion_laplacian_magnitude);
   tcase_add_test(tc, diffusion_smooths_bump);
   tcase_add_test(tc, diffusion_uniform_and_hydrostatic);

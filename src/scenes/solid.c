@@ -164,6 +164,11 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], 
   }
   PetscOptionsEnd();
   for (PetscInt o = 0; o < *n; o++)
+    for (PetscInt p = o + 1; p < *n; p++) {
+      double x, y;
+      PetscCheck(!sph_polygons_overlap(&polys[o], &polys[p], &x, &y), comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacles %" PetscInt_FMT " and %" PetscInt_FMT " (-obstacle_rect, then -obstacle_poly1..8 in order) overlap, at (%g, %g) m: give one solid as one polygon (-obstacle_polyN), or move them apart (touching is fine)", o + 1, p + 1, x, y);
+    }
+  for (PetscInt o = 0; o < *n; o++)
     for (int k = 0; k < polys[o].n; k++)
       PetscCheck(polys[o].x[k] >= box[0] && polys[o].x[k] <= box[1] && polys[o].y[k] >= box[2] && polys[o].y[k] <= box[3], comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacle %" PetscInt_FMT " (-obstacle_rect, then -obstacle_poly1..8 in order) has a corner at (%g, %g) m, outside the tank [%g, %g] x [%g, %g] m", o + 1, (double)polys[o].x[k], (double)polys[o].y[k], (double)box[0], (double)box[1], (double)box[2], (double)box[3]);
   PetscFunctionReturn(0);
