@@ -52,6 +52,8 @@ add_library(sphcore STATIC
   src/io/probes.c
   src/io/snapshot.c
   src/io/output.c
+  src/io/csv.c
+  src/io/checkpoint.c
   src/driver/setup.c
   src/driver/sim.c
   src/driver/run.c

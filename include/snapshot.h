@@ -32,4 +32,9 @@ PetscErrorCode SnapshotWriterCreate(MPI_Comm comm, const char dir[], SnapshotWri
    sphwave.xmf (well-formed after every call). Every rank passes the same fields in the same order. */
 PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal time, const SnapshotData *d);
 PetscErrorCode SnapshotWriterDestroy(SnapshotWriter *w);
+/* The <Grid> elements of the snapshots written so far (rank 0; "" elsewhere), for a checkpoint. */
+PetscErrorCode SnapshotWriterGetGrids(SnapshotWriter w, const char **grids);
+/* Collective: a restart continues the series: rank 0 takes grids (the checkpoint's) as the snapshots written so
+   far and rewrites sphwave.xmf with them. */
+PetscErrorCode SnapshotWriterSetGrids(SnapshotWriter w, const char *grids);
 #endif

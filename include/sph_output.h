@@ -21,6 +21,8 @@ typedef struct {
   const char    *scene;
   PetscMPIInt    ranks;
   PetscInt       nfluid, nbound, steps, migrations, rebalances;
+  PetscInt       restarts;  /* times the run was continued from a checkpoint */
+  const char    *stopped;   /* why the run stopped before tfinal to be continued (a signal), or NULL */
   PetscReal      t;
   PetscLogDouble wall;
   PetscInt       cells[2], rank_grid[2];
@@ -36,6 +38,9 @@ typedef struct {
 /* Creates -output_dir and starts diagnostics.csv (collective). */
 PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out);
 PetscErrorCode OutputDestroy(Output *out);
+/* A restart: the snapshots 0..nsnap-1 of the run so far are kept (grids: their XDMF elements, from the
+   checkpoint) and numbering goes on from nsnap; later ones the interrupted run wrote are deleted (collective). */
+PetscErrorCode OutputResume(Output *out, const SPHParams *par, PetscInt nsnap, const char *grids);
 /* One snapshot of the table's snapshot fields plus the pressure (collective). */
 PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParams *par, PetscReal t);
 /* One diagnostics.csv row (collective): time, dt, steps, fluid particles, energies, max |v|, max |rho/rho0 - 1|,

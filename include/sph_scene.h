@@ -7,6 +7,7 @@
 #include "sph_damping.h"
 #include "sph_frame.h"
 #include "sph_series.h"
+#include "sph_csv.h"
 
 #define SPH_MAX_BODIES 16
 
@@ -75,7 +76,8 @@ typedef struct Scene {
 PetscErrorCode SceneCreateFromOptions(MPI_Comm comm, const SPHParams *par, Scene *scene);
 PetscErrorCode SceneDestroy(Scene *scene);
 
-/* A scene's own CSV in -output_dir, opened with its header line on first use (*f NULL) by the calling rank. */
+/* A scene's own CSV in -output_dir, opened with its header line on first use (*f NULL) by the calling rank
+   (CSVOpen: a restart continues it from the checkpoint); close it with CSVClose. */
 PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *header, FILE **f);
 /* Reads a prescribed motion from a CSV file of rows "time (s), value" (a header line and # comments are skipped),
    values times scale, into a spline; option names the option in error messages (src/scenes/motionfile.c). */

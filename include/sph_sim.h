@@ -8,6 +8,7 @@
 #include "sph_parallel.h"
 #include "sph_rates.h"
 #include "sph_health.h"
+#include "sph_checkpoint.h"
 
 /* Why and where a step failed (the same on every rank once SimStep returns). */
 typedef struct {
@@ -43,16 +44,19 @@ typedef struct Sim {
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
+  CheckpointOptions ckpt;         /* -checkpoint_*, -restart */
+  RunCounters run;                /* the run loop's output counters, carried by checkpoints */
 } Sim;
 
 /* PetscLogEvents of the phases, registered once (SimRegisterEvents). */
 typedef struct {
-  PetscLogEvent lay, migrate, halo, celllist, rates, integrate, output;
+  PetscLogEvent lay, migrate, halo, celllist, rates, integrate, output, checkpoint;
 } SimEvents;
 extern SimEvents SimLogEvents;
 PetscErrorCode   SimRegisterEvents(void);
 
-/* Reads the options, builds the scene, decomposes and lays the particles (src/driver/setup.c). */
+/* Reads the options, builds the scene, decomposes and lays the particles (src/driver/setup.c); with -restart
+   FILE, then replaces them by the checkpoint's state (CheckpointRead). */
 PetscErrorCode SimCreate(MPI_Comm comm, Sim **sim);
 PetscErrorCode SimDestroy(Sim **sim);
 /* One step of the predictor-corrector with the variable time step; dt is clipped so t never passes tfinal.
@@ -63,6 +67,9 @@ PetscErrorCode SimStep(Sim *sim);
 /* -dry_run: prints the plan (particles per rank, the time step and steps, the wall time from 5 timed steps, the
    memory after set-up, the output volume) and leaves the simulation stepped: destroy it afterwards. */
 PetscErrorCode SimPlan(Sim *sim);
+/* Cuts the domain where the work of the particles as they are now balances (more than one rank) and hands every
+   particle to its owner, wherever it is (collective; a restart at another rank count). */
+PetscErrorCode SimRedistribute(Sim *sim);
 /* The failure as a message naming step, time, particle, position and cause, with what to change. */
 PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */

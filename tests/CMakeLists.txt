@@ -299,3 +299,10 @@ set_tests_properties(beach_breaking_check PROPERTIES LABELS validation FIXTURES_
 add_test(NAME input_errors COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_input.py
          ${SPHWAVE} ${MPIEXEC_EXECUTABLE} ${RUNDIR})
 set_tests_properties(input_errors PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 300)
+
+# Checkpoint and restart (coarse piston): restarted at 2 ranks bitwise the uninterrupted run, at 3 ranks within
+# 1e-10; after SIGTERM to a rank and SIGUSR1 to mpirun; snapshots, XDMF and every CSV continued without gap or
+# duplicate; -restart of a missing file or another scene's checkpoint is one line (9 runs, about 50 s).
+add_test(NAME restart COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py
+         ${SPHWAVE} ${MPIEXEC_EXECUTABLE} ${RUNDIR})
+set_tests_properties(restart PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)

@@ -1,17 +1,20 @@
-/* The run: steps to tfinal with snapshots, diagnostics and measurements at their own simulated-time intervals, a
-   progress line on rank 0 every few wall seconds, and summary.json at the end. */
+/* The run: steps to tfinal with snapshots, diagnostics and measurements at their own simulated-time intervals,
+   checkpoints when due, a progress line on rank 0 every few wall seconds, and summary.json at the end. A signal
+   (SIGTERM, SIGUSR1) ends it after the current step with a checkpoint to continue from. */
 #include "sph_sim.h"
 #include "sph_output.h"
 #include "sph_probes.h"
 #include "sph_input.h"
+#include "sph_checkpoint.h"
 
 /* Due when t has reached the next multiple of the interval; a tiny tolerance absorbs round-off in t. */
 static PetscBool Due(PetscReal t, PetscReal next) { return t >= next - 1e-9 * PetscMax(1.0, PetscAbsReal(next)) ? PETSC_TRUE : PETSC_FALSE; }
 
 /* Everything that reads the particles without changing them: snapshots, diagnostics, the scene's monitor and the
    instruments, each when due (and all at the end). */
-static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscReal *next_snap, PetscReal *next_diag, PetscBool done)
+static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscBool done)
 {
+  PetscReal       *next_snap = &sim->run.next_snap, *next_diag = &sim->run.next_diag;
   const SPHParams *par = &sim->par;
   ParticleView     P;
   PetscReal        F[SPH_MAX_BODIES][2];
@@ -63,15 +66,38 @@ static PetscErrorCode WorkStats(Sim *sim, RunSummary *sum)
   PetscFunctionReturn(0);
 }
 
+/* A checkpoint of the state after this step's measurements, with the counters of the run loop. */
+static PetscErrorCode Checkpoint(Sim *sim, Output *out, Probes *pr, PetscLogDouble t0, char *path, size_t len)
+{
+  const char    *grids;
+  PetscLogDouble a, b;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&a));
+  sim->run.nsnap      = out->nsnap;
+  sim->run.next_probe = pr->next;
+  sim->run.runup_max  = pr->runup_max;
+  sim->run.wall += a - t0; /* the wall time up to here, as the restart will count it */
+  while (sim->ckpt.interval > 0 && sim->t >= sim->run.next_ckpt - 1e-9 * PetscMax(1.0, sim->run.next_ckpt)) sim->run.next_ckpt += sim->ckpt.interval;
+  PetscCall(SnapshotWriterGetGrids(out->snap, &grids));
+  PetscCall(CheckpointWrite(sim, grids, path, len));
+  sim->run.wall -= a - t0;
+  PetscCall(PetscTime(&b));
+  if (!sim->par.quiet) PetscCall(PetscPrintf(sim->comm, "checkpoint at step %" PetscInt_FMT ", t = %.6g s: %s (%.2f s)\n", sim->step, (double)sim->t, path, (double)(b - a)));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SimRun(Sim *sim)
 {
   Output           out;
   Probes           pr;
   RunSummary       sum;
   PetscLogDouble   t0, tnow, tlast;
-  PetscReal        next_snap = 0, next_diag = 0;
   const SPHParams *par = &sim->par;
   PetscLogStage    stage;
+  PetscBool        measured = sim->run.resumed; /* the interrupted run measured the checkpoint's time */
+  int              sig      = 0;
+  char             stopped[2 * PETSC_MAX_PATH_LEN + 128] = "";
 
   PetscFunctionBeginUser;
   PetscCall(OutputCreate(sim->comm, par, &out));
@@ -81,16 +107,33 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(ProbesCreate(sim->comm, par, &sim->scene, &P, &pr));
     PetscCall(SimRestoreParticles(sim, &P));
   }
+  if (sim->run.resumed) {
+    PetscCall(OutputResume(&out, par, sim->run.nsnap, sim->run.grids));
+    pr.next      = sim->run.next_probe;
+    pr.runup_max = sim->run.runup_max;
+  }
   PetscCall(InputCheckUnusedOptions(sim->comm)); /* every option has been read by now */
   PetscCall(PetscPrintf(sim->comm, "sphwave: scene %s, %" PetscInt_FMT " fluid + %" PetscInt_FMT " boundary particles on %d ranks (%" PetscInt_FMT " x %" PetscInt_FMT "), cells %" PetscInt_FMT " x %" PetscInt_FMT ", dx %g m, h %g m, c0 %g m/s\n", sim->scene.name, sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm, sim->dec.pn, sim->dec.M, sim->dec.N, (double)par->dx, (double)par->h, (double)par->c0));
+  if (sim->run.resumed) PetscCall(PetscPrintf(sim->comm, "sphwave: continuing from %s at step %" PetscInt_FMT ", t = %.6g s\n", sim->ckpt.restart, sim->step, (double)sim->t));
   PetscCall(PetscLogStageRegister("TimeLoop", &stage));
   PetscCall(PetscLogStagePush(stage));
   PetscCall(PetscTime(&t0));
   tlast = t0;
   for (;;) {
     const PetscBool done = (sim->t >= par->tfinal - 1e-12 * PetscMax(1.0, par->tfinal)) || (par->max_steps >= 0 && sim->step >= par->max_steps) ? PETSC_TRUE : PETSC_FALSE;
-    PetscCall(Measure(sim, &out, &pr, &next_snap, &next_diag, done));
+    PetscBool       write;
+    if (!measured) PetscCall(Measure(sim, &out, &pr, done));
+    measured = PETSC_FALSE;
     if (done) break;
+    PetscCall(CheckpointDue(sim, &write, &sig));
+    if (write) {
+      char path[PETSC_MAX_PATH_LEN];
+      PetscCall(Checkpoint(sim, &out, &pr, t0, path, sizeof(path)));
+      if (sig) {
+        PetscCall(PetscSNPrintf(stopped, sizeof(stopped), "signal %s at step %" PetscInt_FMT ", t = %.6g s: checkpoint written to %s; continue with -restart %s", CheckpointSignalName(sig), sim->step, (double)sim->t, path, path));
+        break;
+      }
+    }
     PetscCall(SimStep(sim));
     if (sim->fault.cause != SPH_HEALTHY) break;
     PetscCall(PetscTime(&tnow));
@@ -102,7 +145,7 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){sim->scene.name, sim->size, sim->mig.inv.nfluid, sim->mig.inv.nbound, sim->step, sim->mig.count, sim->nrebalance, sim->t, tnow - t0, {sim->dec.M, sim->dec.N}, {sim->dec.pm, sim->dec.pn}, NULL, 0, 0, 1, 1, 0, 0, 0};
+  sum = (RunSummary){.scene = sim->scene.name, .ranks = sim->size, .nfluid = sim->mig.inv.nfluid, .nbound = sim->mig.inv.nbound, .steps = sim->step, .migrations = sim->mig.count, .rebalances = sim->nrebalance, .restarts = sim->run.restarts, .stopped = stopped[0] ? stopped : NULL, .t = sim->t, .wall = sim->run.wall + tnow - t0, .cells = {sim->dec.M, sim->dec.N}, .rank_grid = {sim->dec.pm, sim->dec.pn}, .imbalance_pairs = 1, .imbalance_particles = 1};
   PetscCall(WorkStats(sim, &sum));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
     char      msg[1024];
@@ -119,7 +162,8 @@ PetscErrorCode SimRun(Sim *sim)
     SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "%s Last state: snapshot %" PetscInt_FMT " in %s.", msg, out.nsnap - 1, par->output_dir);
   }
   PetscCall(OutputSummary(&out, par, &sum));
-  PetscCall(PetscPrintf(sim->comm, "sphwave: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %.3g fluid particle-steps/s; output in %s\n", sim->step, (double)sim->t, (double)(tnow - t0), (double)(tnow > t0 ? sim->mig.inv.nfluid * (double)sim->step / (tnow - t0) : 0.0), par->output_dir));
+  if (stopped[0]) PetscCall(PetscPrintf(sim->comm, "sphwave: %s\n", stopped)); /* exit status 0: the run ends cleanly, to be continued */
+  else PetscCall(PetscPrintf(sim->comm, "sphwave: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %.3g fluid particle-steps/s; output in %s\n", sim->step, (double)sim->t, (double)(tnow - t0), (double)(tnow > t0 ? sim->mig.inv.nfluid * (double)sim->step / (tnow - t0) : 0.0), par->output_dir));
   PetscCall(ProbesDestroy(&pr));
   PetscCall(OutputDestroy(&out));
   PetscFunctionReturn(0);

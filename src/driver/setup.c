@@ -168,6 +168,10 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   sim->health.rho0            = sim->par.rho0;
   sim->health.max_density_dev = sim->par.max_density_dev;
   PetscCheck(sim->mig.inv.nfluid > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene %s laid no fluid particles: check -sph_dx %g against the scene's sizes", sim->scene.name, (double)sim->par.dx);
+  PetscCall(CheckpointOptionsRead(comm, &sim->par, &sim->ckpt));
+  sim->run.next_ckpt = sim->ckpt.interval;
+  sim->run.runup_max = -PETSC_MAX_REAL;
+  if (sim->ckpt.restart[0]) PetscCall(CheckpointRead(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
   *simp = sim;
   PetscFunctionReturn(0);
 }

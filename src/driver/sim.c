@@ -19,6 +19,7 @@ PetscErrorCode SimRegisterEvents(void)
   PetscCall(PetscLogEventRegister("SPHRates", classid, &SimLogEvents.rates));
   PetscCall(PetscLogEventRegister("SPHIntegrate", classid, &SimLogEvents.integrate));
   PetscCall(PetscLogEventRegister("SPHOutput", classid, &SimLogEvents.output));
+  PetscCall(PetscLogEventRegister("SPHCheckpoint", classid, &SimLogEvents.checkpoint));
   PetscFunctionReturn(0);
 }
 
@@ -38,21 +39,16 @@ static PetscErrorCode Imbalance(Sim *sim, PetscReal *imb)
   PetscFunctionReturn(0);
 }
 
-/* After a migration: if the ranks' work is out of balance by more than -sph_rebalance (and by more than a tenth
-   beyond what the last new cuts achieved: cuts along columns and rows cannot balance every flow), new cuts from the
-   work per cell column and row and a second migration to the new owners, with the same checks of counts, mass and
-   ids. */
-static PetscErrorCode Rebalance(Sim *sim)
+/* New cuts from the work per cell column and row and a migration to the new owners, with the same checks of
+   counts, mass and ids. */
+static PetscErrorCode Recut(Sim *sim)
 {
   ParticleView P;
   PetscReal   *hist;
   Decomp      *dec = &sim->dec;
   PetscBool    migrated;
-  PetscReal    imbalance;
 
   PetscFunctionBeginUser;
-  PetscCall(Imbalance(sim, &imbalance));
-  if (sim->par.rebalance <= 0 || imbalance <= PetscMax(sim->par.rebalance, 1.1 * sim->imbalance_cut)) PetscFunctionReturn(0);
   PetscCall(SimGetParticles(sim, &P));
   PetscCall(PetscCalloc1(dec->M + dec->N, &hist));
   for (PetscInt p = 0; p < P.n; p++) {
@@ -70,6 +66,31 @@ static PetscErrorCode Rebalance(Sim *sim)
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, dec, sim->vmax_prev, sim->step, sim->t, &migrated));
   sim->nrebalance++;
   PetscCall(Imbalance(sim, &sim->imbalance_cut));
+  PetscFunctionReturn(0);
+}
+
+/* After a migration: if the ranks' work is out of balance by more than -sph_rebalance (and by more than a tenth
+   beyond what the last new cuts achieved: cuts along columns and rows cannot balance every flow), new cuts. */
+static PetscErrorCode Rebalance(Sim *sim)
+{
+  PetscReal imbalance;
+
+  PetscFunctionBeginUser;
+  PetscCall(Imbalance(sim, &imbalance));
+  if (sim->par.rebalance <= 0 || imbalance <= PetscMax(sim->par.rebalance, 1.1 * sim->imbalance_cut)) PetscFunctionReturn(0);
+  PetscCall(Recut(sim));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimRedistribute(Sim *sim)
+{
+  PetscBool migrated;
+
+  PetscFunctionBeginUser;
+  sim->mig.force = PETSC_TRUE;
+  PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, &sim->dec, sim->vmax_prev, sim->step, sim->t, &migrated));
+  if (sim->size > 1) PetscCall(Recut(sim));
+  sim->rates_valid = PETSC_FALSE;
   PetscFunctionReturn(0);
 }
 
@@ -436,6 +457,7 @@ PetscErrorCode SimDestroy(Sim **simp)
   if (!sim) PetscFunctionReturn(0);
   PetscCall(PetscFree3(sim->x0, sim->v0, sim->rho0));
   PetscCall(PetscFree(sim->leave));
+  PetscCall(PetscFree(sim->run.grids));
   PetscCall(DMDestroy(&sim->sw));
   PetscCall(SPHSlotsDestroy(&sim->slots));
   PetscCall(CellListDestroy(&sim->cl));

@@ -3,6 +3,7 @@
 #include <stddef.h>
 #include "sph_output.h"
 #include "sph_eos.h"
+#include "sph_csv.h"
 
 PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out)
 {
@@ -13,11 +14,9 @@ PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out)
   /* the writer creates the directory (also needed for diagnostics and the scene's own files) */
   PetscCall(SnapshotWriterCreate(comm, par->output_dir, &out->snap));
   if (out->rank == 0) {
-    char path[PETSC_MAX_PATH_LEN];
-    PetscCall(PetscSNPrintf(path, sizeof(path), "%s/diagnostics.csv", par->output_dir));
-    out->diag = fopen(path, "w");
-    PetscCheck(out->diag, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
-    fprintf(out->diag, "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles,removed_particles\n");
+    PetscBool resumed;
+    PetscCall(CSVOpen(par->output_dir, "diagnostics.csv", &out->diag, &resumed));
+    if (!resumed) fprintf(out->diag, "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles,removed_particles\n");
   }
   PetscFunctionReturn(0);
 }
@@ -25,9 +24,23 @@ PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out)
 PetscErrorCode OutputDestroy(Output *out)
 {
   PetscFunctionBeginUser;
-  if (out->diag) fclose(out->diag);
+  PetscCall(CSVClose(&out->diag));
   PetscCall(SnapshotWriterDestroy(&out->snap));
   PetscCall(PetscFree(out->pbuf));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode OutputResume(Output *out, const SPHParams *par, PetscInt nsnap, const char *grids)
+{
+  PetscFunctionBeginUser;
+  out->nsnap = nsnap;
+  PetscCall(SnapshotWriterSetGrids(out->snap, grids));
+  if (out->rank == 0)
+    for (PetscInt k = nsnap;; k++) { /* snapshots after the checkpoint: the restart writes its own */
+      char path[PETSC_MAX_PATH_LEN];
+      PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%06" PetscInt_FMT ".h5", par->output_dir, k));
+      if (remove(path)) break;
+    }
   PetscFunctionReturn(0);
 }
 
@@ -121,6 +134,12 @@ PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunS
     f = fopen(path, "w");
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path);
     fprintf(f, "{\n  \"scene\": \"%s\",\n  \"ranks\": %d,\n  \"fluid_particles\": %" PetscInt_FMT ",\n  \"boundary_particles\": %" PetscInt_FMT ",\n", s->scene, (int)s->ranks, s->nfluid, s->nbound);
+    fprintf(f, "  \"restarts\": %" PetscInt_FMT ",\n", s->restarts);
+    if (s->stopped) {
+      fprintf(f, "  \"stopped\": ");
+      JsonString(f, s->stopped);
+      fprintf(f, ",\n");
+    }
     fprintf(f, "  \"steps\": %" PetscInt_FMT ",\n  \"migrations\": %" PetscInt_FMT ",\n  \"rebalances\": %" PetscInt_FMT ",\n  \"t_final_s\": %.10g,\n  \"wall_seconds\": %.6g,\n", s->steps, s->migrations, s->rebalances, (double)s->t, (double)s->wall);
     fprintf(f, "  \"fluid_particle_steps_per_second\": %.6g,\n", s->wall > 0 ? (double)s->nfluid * (double)s->steps / (double)s->wall : 0.0);
     fprintf(f, "  \"candidate_pairs\": %lld,\n  \"pairs_within_2h\": %lld,\n  \"candidates_per_pair\": %.4g,\n", (long long)s->candidates, (long long)s->within, s->within > 0 ? (double)s->candidates / (double)s->within : 0.0);

@@ -3,17 +3,7 @@
 #include "sph_probes.h"
 #include "sph_kernel.h"
 #include "sph_eos.h"
-
-static PetscErrorCode OpenCSV(const SPHParams *par, const char *name, FILE **f)
-{
-  char path[PETSC_MAX_PATH_LEN];
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", par->output_dir, name));
-  *f = fopen(path, "w");
-  PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
-  PetscFunctionReturn(0);
-}
+#include "sph_csv.h"
 
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const Scene *sc, Probes *pr)
 {
@@ -77,38 +67,44 @@ static PetscErrorCode ProbesLocate(Probes *pr, const ParticleView *P, const SPHP
 
 PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc, const ParticleView *P, Probes *pr)
 {
+  PetscBool resumed = PETSC_FALSE; /* a restart continues each file after its header */
+
   PetscFunctionBeginUser;
   PetscCall(ProbesSetFromOptions(comm, par, sc, pr));
   if (pr->nprobe && !pr->rank) {
-    PetscCall(OpenCSV(par, "probes.csv", &pr->fp));
-    fprintf(pr->fp, "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry\n");
+    PetscCall(CSVOpen(par->output_dir, "probes.csv", &pr->fp, &resumed));
+    if (!resumed) fprintf(pr->fp, "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry\n");
   }
-  if (pr->nprobe) PetscCall(ProbesLocate(pr, P, par, sc, pr->fp));
+  if (pr->nprobe) PetscCall(ProbesLocate(pr, P, par, sc, resumed ? NULL : pr->fp));
   if (pr->rank) PetscFunctionReturn(0);
-  if (pr->ngauge) {
-    PetscCall(OpenCSV(par, "gauges.csv", &pr->fg));
-    fprintf(pr->fg, "t_s");
-    for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->fg, ",eta_m_at_x_%.6g_m", (double)pr->gx[g]);
-    fprintf(pr->fg, "\n");
-  }
-  if (pr->nprobe) {
+  if (pr->nprobe && !resumed) {
     fprintf(pr->fp, "t_s");
     for (PetscInt q = 0; q < pr->nprobe; q++) fprintf(pr->fp, ",p_Pa_at_x_%.6g_y_%.6g_m", (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1]);
     fprintf(pr->fp, "\n");
   }
+  if (pr->ngauge) {
+    PetscCall(CSVOpen(par->output_dir, "gauges.csv", &pr->fg, &resumed));
+    if (!resumed) {
+      fprintf(pr->fg, "t_s");
+      for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->fg, ",eta_m_at_x_%.6g_m", (double)pr->gx[g]);
+      fprintf(pr->fg, "\n");
+    }
+  }
   if (sc->nbody) {
-    PetscCall(OpenCSV(par, "forces.csv", &pr->ff));
-    fprintf(pr->ff, "t_s");
-    for (PetscInt b = 0; b < sc->nbody; b++) fprintf(pr->ff, ",Fx_%s_N_per_m,Fy_%s_N_per_m", sc->body[b].name, sc->body[b].name);
-    fprintf(pr->ff, "\n");
+    PetscCall(CSVOpen(par->output_dir, "forces.csv", &pr->ff, &resumed));
+    if (!resumed) {
+      fprintf(pr->ff, "t_s");
+      for (PetscInt b = 0; b < sc->nbody; b++) fprintf(pr->ff, ",Fx_%s_N_per_m,Fy_%s_N_per_m", sc->body[b].name, sc->body[b].name);
+      fprintf(pr->ff, "\n");
+    }
   }
   if (sc->has_beach) {
-    PetscCall(OpenCSV(par, "runup.csv", &pr->fr));
-    fprintf(pr->fr, "t_s,runup_m,x_m,max_runup_m\n");
+    PetscCall(CSVOpen(par->output_dir, "runup.csv", &pr->fr, &resumed));
+    if (!resumed) fprintf(pr->fr, "t_s,runup_m,x_m,max_runup_m\n");
   }
   if (sc->paddle) {
-    PetscCall(OpenCSV(par, "paddle.csv", &pr->fw));
-    fprintf(pr->fw, "t_s,X_m,V_m_s,Fx_N_per_m,Fy_N_per_m\n");
+    PetscCall(CSVOpen(par->output_dir, "paddle.csv", &pr->fw, &resumed));
+    if (!resumed) fprintf(pr->fw, "t_s,X_m,V_m_s,Fx_N_per_m,Fy_N_per_m\n");
   }
   PetscFunctionReturn(0);
 }
@@ -116,11 +112,11 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
 PetscErrorCode ProbesDestroy(Probes *pr)
 {
   PetscFunctionBeginUser;
-  if (pr->fg) fclose(pr->fg);
-  if (pr->fp) fclose(pr->fp);
-  if (pr->ff) fclose(pr->ff);
-  if (pr->fr) fclose(pr->fr);
-  if (pr->fw) fclose(pr->fw);
+  PetscCall(CSVClose(&pr->fg));
+  PetscCall(CSVClose(&pr->fp));
+  PetscCall(CSVClose(&pr->ff));
+  PetscCall(CSVClose(&pr->fr));
+  PetscCall(CSVClose(&pr->fw));
   PetscCall(PetscFree2(pr->phi, pr->phig));
   PetscFunctionReturn(0);
 }

@@ -358,3 +358,25 @@ PetscErrorCode SnapshotWriterDestroy(SnapshotWriter *w)
   PetscCall(PetscFree(*w));
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode SnapshotWriterGetGrids(SnapshotWriter w, const char **grids)
+{
+  PetscFunctionBeginUser;
+  *grids = w->rank == 0 && w->grids ? w->grids : "";
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SnapshotWriterSetGrids(SnapshotWriter w, const char *grids)
+{
+  PetscErrorCode ierr0 = 0;
+
+  PetscFunctionBeginUser;
+  if (w->rank == 0) {
+    w->glen = 0;
+    if (grids && grids[0]) ierr0 = GridsAppend(w, "%s", grids);
+    if (!ierr0) ierr0 = WriteXmfFile(w);
+  }
+  PetscCallMPI(MPI_Bcast(&ierr0, 1, MPI_INT, 0, w->comm));
+  PetscCheck(!ierr0, w->comm, PETSC_ERR_FILE_WRITE, "Could not update %s/%s", w->dir, XMF_NAME);
+  PetscFunctionReturn(0);
+}

@@ -68,7 +68,7 @@ static PetscErrorCode DamBreakDestroy(Scene *scene)
   DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
 
   PetscFunctionBeginUser;
-  if (c && c->front) fclose(c->front);
+  if (c) PetscCall(CSVClose(&c->front));
   PetscFunctionReturn(0);
 }
 

@@ -54,7 +54,7 @@ static PetscErrorCode DropDestroy(Scene *scene)
   DropCtx *c = (DropCtx *)scene->ctx;
 
   PetscFunctionBeginUser;
-  if (c && c->csv) fclose(c->csv);
+  if (c) PetscCall(CSVClose(&c->csv));
   PetscFunctionReturn(0);
 }
 

@@ -81,14 +81,12 @@ PetscErrorCode SceneDestroy(Scene *scene)
 
 PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *header, FILE **f)
 {
-  char path[PETSC_MAX_PATH_LEN];
+  PetscBool resumed;
 
   PetscFunctionBeginUser;
   if (*f) PetscFunctionReturn(0);
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", par->output_dir, name));
-  *f = fopen(path, "w");
-  PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
-  fprintf(*f, "%s\n", header);
+  PetscCall(CSVOpen(par->output_dir, name, f, &resumed));
+  if (!resumed) fprintf(*f, "%s\n", header);
   PetscFunctionReturn(0);
 }
 

@@ -195,7 +195,7 @@ static PetscErrorCode SloshDestroy(Scene *scene)
   SloshCtx *c = (SloshCtx *)scene->ctx;
 
   PetscFunctionBeginUser;
-  if (c && c->motion) fclose(c->motion);
+  if (c) PetscCall(CSVClose(&c->motion));
   if (c && c->surge.file) sph_series_destroy(&c->surge.series);
   if (c && c->roll.file) sph_series_destroy(&c->roll.series);
   PetscFunctionReturn(0);
