@@ -84,7 +84,7 @@ const char *InputClosestName(const char *s, const char *const *names, PetscInt n
 }
 
 /* sphwave's families of options; numbered families (-obstacle_poly1, ...) match by prefix */
-static const char *const families[] = {"sph_", "tank_", "output_", "beach_", "dambreak_", "drop_", "gauge_", "measure_", "obstacle_", "probe_", "slosh_", "solid_", "solitary_", "wavemaker", "scene", "quiet", "still_", "debug", "dry_run"};
+static const char *const families[] = {"sph_", "tank_", "output_", "beach_", "dambreak_", "drop_", "gauge_", "measure_", "obstacle_", "probe_", "slosh_", "solid_", "solitary_", "wavemaker", "scene", "quiet", "still_", "debug", "dry_run", "checkpoint_", "restart"};
 
 PetscErrorCode InputCheckUnusedOptions(MPI_Comm comm)
 {
