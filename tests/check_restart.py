@@ -5,6 +5,8 @@ paddle CSVs and snapshots all written):
   (b) the run with -checkpoint_interval at 2 ranks, stopped by -sph_max_steps past the first checkpoint (its files
       then hold rows and snapshots beyond it), restarted at 2 ranks: the final particles must be bitwise those of (a);
   (c) the same checkpoint restarted at 3 ranks: the final particles within --tol (relative) of (a);
+  (e) with -sph_reproducible, the checkpoint of a 2-rank run restarted at 3 ranks: bitwise those of the 2-rank
+      run never stopped;
   (d) a run sent SIGTERM (to one rank, as a batch system does) and one sent SIGUSR1 (to mpirun, which forwards it)
       while stepping: exit status 0, the message naming the checkpoint, and the restart ends as (a).
 Each restarted run must have (a)'s snapshots (numbered without gap, each once in sphwave.xmf, at (a)'s times) and
@@ -131,6 +133,13 @@ if os.path.exists(ck):
     compare(full, r3, 'restart at 3 ranks', False)
 else:
     fails.append('no checkpoint.h5 after -checkpoint_interval 0.1')
+# (e) in the reproducible mode the restart at 3 ranks from a checkpoint written at 2 ends bitwise as the run never
+# stopped
+fullr, r3r = os.path.join(work, 'full_reproducible'), os.path.join(work, 'r3_reproducible')
+run(2, fullr, '-sph_reproducible')
+run(2, r3r, '-sph_reproducible', '-sph_max_steps', '400')
+run(3, r3r, '-sph_reproducible', '-restart', os.path.join(r3r, 'checkpoint.h5'))
+compare(fullr, r3r, 'restart at 3 ranks, -sph_reproducible', True)
 
 
 def signalled(name, sig, to_rank):
