@@ -66,6 +66,40 @@ for pat in [r"^sphwave: warning: the depth H = [0-9.]+ m is 4 particle spacings"
         fails.append(f'coarse breaking.opts: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
 print('coarse breaking.opts: ' + ' | '.join(l for l in out.splitlines() if 'warning' in l))
 
+# fewer wall rows than the kernel reaches: a warning, and the run goes on
+run = subprocess.run(base + ['-sph_hcoef', '2', '-sph_wall_rows', '2', '-dry_run'], capture_output=True, text=True, timeout=120)
+out = run.stdout + run.stderr
+pat = r'^sphwave: warning: -sph_wall_rows 2 is fewer than the 3 rows the kernel reaches at h = 2\.? dx'
+if run.returncode != 0 or not re.search(pat, out, re.M):
+    fails.append(f'-sph_wall_rows 2 at h = 2 dx: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
+run = subprocess.run(base + ['-sph_hcoef', '2', '-dry_run'], capture_output=True, text=True, timeout=120)
+if 'warning' in run.stdout + run.stderr:
+    fails.append(f'h = 2 dx with the wall rows left to the default warns:\n{run.stdout + run.stderr}')
+print('wall rows: ' + ' | '.join(l for l in out.splitlines() if 'warning' in l))
+
+# a snapshot that cannot be written mid-run (something else has its name): one line, status 1, the snapshots
+# before it intact and listed
+import shutil
+fw = os.path.join(work, 'input_failed_write')
+shutil.rmtree(fw, ignore_errors=True)
+os.makedirs(os.path.join(fw, 'snap_000002.h5'))
+run = subprocess.run([mpiexec, '-n', '2', '--oversubscribe', sphwave, '-options_file', os.path.join(root, 'input', 'dambreak.opts'),
+                      '-sph_dx', '0.005', '-sph_tfinal', '0.02', '-output_interval', '0.005', '-output_dir', fw, '-quiet'],
+                     capture_output=True, text=True, timeout=300)
+out = run.stdout + run.stderr
+pat = r'^sphwave: error: Could not create the snapshot .*snap_000002\.h5 \(t = [0-9.]+ s\).* the 2 snapshots before it are intact'
+if run.returncode != 1 or not re.search(pat, out, re.M) or 'PETSC ERROR' in out or 'HDF5-DIAG' in out:
+    fails.append(f'failed snapshot write: exit {run.returncode}, expected 1 and one line matching {pat!r}:\n{out}')
+xmf = open(os.path.join(fw, 'sphwave.xmf')).read()
+if sorted(set(re.findall(r'snap_\d+\.h5', xmf))) != ['snap_000000.h5', 'snap_000001.h5']:
+    fails.append(f'failed snapshot write: sphwave.xmf lists {sorted(set(re.findall(r"snap_[0-9]+[.]h5", xmf)))}')
+for k in (0, 1):
+    import h5py
+    with h5py.File(os.path.join(fw, f'snap_00000{k}.h5'), 'r') as f:
+        if 'Coordinates' not in f[list(f.keys())[0]]:
+            fails.append(f'failed snapshot write: snap_00000{k}.h5 is not intact')
+print(f'failed snapshot write: exit {run.returncode}: ' + (re.search(pat, out, re.M).group(0)[:90] if re.search(pat, out, re.M) else '?'))
+
 # -help: sphwave's options first, true defaults, <none> for empty lists
 run = subprocess.run([mpiexec, '-n', '1', sphwave, '-help', '-scene', 'flume'], capture_output=True, text=True, timeout=120)
 out = run.stdout + run.stderr

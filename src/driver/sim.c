@@ -234,7 +234,7 @@ static PetscErrorCode PhasePredict(Sim *sim, PetscReal dt)
   PetscCall(SimGetParticles(sim, &P));
   if (P.n > sim->cap) { /* grown only when the local count grows */
     PetscCall(PetscFree3(sim->x0, sim->v0, sim->rho0));
-    sim->cap = P.n + P.n / 4 + 64;
+    sim->cap = ParticleCapacity(sim->cap, P.n);
     PetscCall(PetscMalloc3(2 * sim->cap, &sim->x0, 2 * sim->cap, &sim->v0, sim->cap, &sim->rho0));
   }
   PetscCall(PetscArraycpy(sim->x0, P.x, 2 * P.n));

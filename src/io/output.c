@@ -51,7 +51,7 @@ PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParam
   PetscFunctionBeginUser;
   if (P->n > out->pcap) {
     PetscCall(PetscFree(out->pbuf));
-    out->pcap = P->n + P->n / 4 + 64;
+    out->pcap = ParticleCapacity(out->pcap, P->n);
     PetscCall(PetscMalloc1(out->pcap, &out->pbuf));
   }
   for (PetscInt p = 0; p < P->n; p++) out->pbuf[p] = sph_eos_pressure(P->rho[p], par->rho0, par->B, par->gamma);

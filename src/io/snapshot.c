@@ -243,6 +243,11 @@ PetscErrorCode SnapshotWriterCreate(MPI_Comm comm, const char dir[], SnapshotWri
   PetscCallMPI(MPI_Comm_dup(comm, &sw->comm));
   PetscCallMPI(MPI_Comm_rank(sw->comm, &sw->rank));
   PetscCall(PetscStrncpy(sw->dir, dir, sizeof(sw->dir)));
+  { /* HDF5's own error stack only with -debug: a failed write is reported as one line */
+    PetscBool debug = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-debug", &debug));
+    if (!debug) H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  }
   /* Only rank 0 touches the file system here; share its result so all ranks fail together instead of
      the others hanging in the next collective. */
   if (sw->rank == 0) {
@@ -295,7 +300,17 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
   /* All ranks do identical metadata operations, so let HDF5 do them collectively (fewer small I/O requests). */
   H5CHK(H5Pset_all_coll_metadata_ops(fapl, 1));
   H5CHK(H5Pset_coll_metadata_write(fapl, 1));
-  H5CHK(f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
+  f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  { /* a file that cannot be made (directory gone, disk full, a directory in its place) stops the run on every rank
+       with one message; what was written before is untouched */
+    int bad = f < 0, anybad;
+    PetscCallMPI(MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, w->comm));
+    if (anybad) {
+      if (f >= 0) H5Fclose(f);
+      H5Pclose(fapl);
+      SETERRQ(w->comm, PETSC_ERR_FILE_WRITE, "Could not create the snapshot %s (t = %g s): the directory is gone, full or not writable, or something else has that name; the run stops here, and the %lld snapshots before it are intact and listed in %s/%s", path, (double)t, (long long)index, w->dir, XMF_NAME);
+    }
+  }
   H5CHK(H5Pclose(fapl));
   H5CHK(grp = H5Gcreate2(f, grpname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
 

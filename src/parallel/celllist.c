@@ -33,7 +33,7 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
   PetscFunctionBeginUser;
   if (n <= cl->cap) PetscFunctionReturn(0);
   PetscCall(PetscFree5(cl->cell, cl->src, cl->slot, cl->x, cl->y));
-  cl->cap = n + n / 4 + 64;
+  cl->cap = ParticleCapacity(cl->cap, n);
   PetscCall(PetscMalloc5(cl->cap, &cl->cell, cl->cap, &cl->src, cl->cap, &cl->slot, cl->cap, &cl->x, cl->cap, &cl->y));
   PetscFunctionReturn(0);
 }

@@ -79,7 +79,7 @@ static PetscErrorCode ReserveGhosts(Halo *halo, PetscInt n)
   halo->ghost.comm = halo->comm;
   halo->ghost.n    = n;
   if (n <= halo->cap_ghost) PetscFunctionReturn(0);
-  halo->cap_ghost = n + n / 4 + 64;
+  halo->cap_ghost = ParticleCapacity(halo->cap_ghost, n);
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *f = &SPHParticleFields[k];
     if (!(f->flags & halo->fields)) continue;

@@ -46,7 +46,7 @@ static PetscErrorCode StoreReference(Migrator *mg, DM sw)
   PetscCall(DMSwarmGetLocalSize(sw, &n));
   if (n > mg->cap) {
     PetscCall(PetscFree(mg->xref));
-    mg->cap = n + n / 4 + 64;
+    mg->cap = ParticleCapacity(mg->cap, n);
     PetscCall(PetscMalloc1(2 * mg->cap, &mg->xref));
   }
   PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
