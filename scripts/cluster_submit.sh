@@ -78,7 +78,7 @@ submit_leg() {
 }
 
 sched="" opts="" outdir="" ranks=2 nodes=1 wall=1:00:00 margin=300 ckwall="" maxjobs=10 queue="" account=""
-name="" xopts="" pbsl="" cont="" next="" DRY_RUN=""
+name="" xopts="" pbsl="" cont="" next="" nextleg="" DRY_RUN=""
 while [ $# -gt 0 ]; do
   case $1 in
     -s) sched=${2:-}; shift 2 ;;
@@ -96,7 +96,7 @@ while [ $# -gt 0 ]; do
     -x) xopts=${2:-}; shift 2 ;;
     -l) pbsl=${2:-}; shift 2 ;;
     --continue) cont=${2:-}; [ -n "$cont" ] || die "--continue needs the output directory"; shift 2 ;;
-    --next) next=${2:-}; shift 2 ;;  # used by the jobs: --next CONF LEG
+    --next) next=${2:-}; nextleg=${3:-}; shift $(( $# < 3 ? $# : 3 )) ;;  # used by the jobs: --next CONF LEG
     --dry-run) DRY_RUN=1; shift ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     --) shift; break ;;
@@ -105,8 +105,9 @@ while [ $# -gt 0 ]; do
 done
 
 if [ -n "$next" ]; then  # from a job: submit the next one of its chain
-  is_uint "${1:-}" || die "--next CONF LEG: LEG must be a number"
-  submit_leg "$next" "$1"
+  is_uint "$nextleg" || die "--next CONF LEG: LEG must be a number"
+  [ -f "$next" ] || die "--next $next: no such job.conf"
+  submit_leg "$next" "$nextleg"
   exit 0
 fi
 

@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 pkgs=(build-essential cmake pkg-config petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev check
-      python3-h5py python3-numpy python3-matplotlib paraview python3-paraview)
+      python3-h5py python3-numpy python3-matplotlib paraview python3-paraview
+      slurm-wlm munge)  # slurm-wlm, munge: the cluster test (tests/check_slurm.py) starts a one-node Slurm
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

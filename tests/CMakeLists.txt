@@ -306,3 +306,19 @@ set_tests_properties(input_errors PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 3
 add_test(NAME restart COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py
          ${SPHWAVE} ${MPIEXEC_EXECUTABLE} ${RUNDIR})
 set_tests_properties(restart PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
+
+# ---- cluster: the job scripts without a batch system (bash -n, bad parameters, dry runs for Slurm and PBS) ----
+add_test(NAME cluster_scripts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_scripts.sh ${RUNDIR}/cluster_scripts)
+set_tests_properties(cluster_scripts PROPERTIES LABELS "cluster;quick" TIMEOUT 60)
+
+# ---- cluster: the job chain of scripts/cluster_submit.sh on a real one-node Slurm started by the test ----
+# tests/check_slurm.py starts munged, slurmctld and slurmd as root from a slurm.conf of its own (temporary
+# directory, free ports), runs the dam break at a/dx 40 uninterrupted (to t = 0.3 s, doubled until it takes 40 s),
+# then as a chain of 1-minute jobs warned 30 s before their limit, and requires a resubmission, every job
+# COMPLETED and the chain's snapshots and diagnostics equal to the uninterrupted run's to 1e-10. It skips (77)
+# without slurm-wlm and munge or when not root. About 1.5-5 minutes on 2 cores, most of it the two runs.
+add_test(NAME slurm_chain COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py --sphwave ${SPHWAVE}
+         --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${RUNDIR}/slurm_chain --time 1 --margin 30 --tfinal 0.3 --min-wall 40
+         -- -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -output_interval 0.05)
+set_tests_properties(slurm_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 900 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${PY_TEST_ENV};${MPI_TEST_ENV}")
