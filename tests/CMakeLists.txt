@@ -322,3 +322,11 @@ add_test(NAME slurm_chain COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.
          -- -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -output_interval 0.05)
 set_tests_properties(slurm_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 900 SKIP_RETURN_CODE 77
                      ENVIRONMENT "${PY_TEST_ENV};${MPI_TEST_ENV}")
+# The PBS job script's own logic (its clock asks for the checkpoint at the walltime less the margin, the
+# resubmission with its dependency) under a stand-in qsub that kills at the walltime as PBS does; no PBS server.
+# 1-minute jobs warned 45 s early, to t = 0.2 s (doubled until the uninterrupted run takes 25 s): about 1.5 min.
+add_test(NAME pbs_standin_chain COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py --scheduler pbs-standin
+         --sphwave ${SPHWAVE} --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${RUNDIR}/pbs_standin_chain --time 1 --margin 45
+         --tfinal 0.2 --min-wall 25 -- -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -output_interval 0.05)
+set_tests_properties(pbs_standin_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 600
+                     ENVIRONMENT "${PY_TEST_ENV};${MPI_TEST_ENV}")

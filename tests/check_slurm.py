@@ -15,6 +15,10 @@ before their limit, and checks that
 The daemons are stopped at the end, on failure too, and by a watchdog if this script is killed. Exit status 77
 (ctest SKIP_RETURN_CODE) when Slurm or munge is not installed or the test does not run as root.
 
+--scheduler pbs-standin runs scripts/pbs/sphwave.pbs the same way under a stand-in qsub (no PBS server: the job
+script's own clock, which asks for the checkpoint at the walltime less the margin, the resubmission and its
+dependency; the stand-in sends SIGTERM at the walltime and SIGKILL 2 s later, as PBS does).
+
   check_slurm.py --sphwave build/sphwave --mpiexec mpirun --workdir DIR [--time 1] [--margin 30] [--timeout 480]
                  [--rtol 1e-10] --tfinal T [--min-wall 40] -- SPHWAVE OPTIONS (an -options_file and overrides; no
                  -output_dir, no -sph_tfinal: --tfinal gives it, doubled up to twice until the uninterrupted run
@@ -81,12 +85,12 @@ class Cluster:
         self.wait_for(lambda: os.path.exists(sock), 'munged\'s socket', 15)
         host = socket.gethostname().split('.')[0]
         node = subprocess.run(['slurmd', '-C'], capture_output=True, text=True, check=True).stdout.splitlines()[0]
-        node = re.sub(r'^NodeName=\S+', f'NodeName={host}', node)
+        node = re.sub(r'^NodeName=\S+', f'NodeName={host} NodeAddr=127.0.0.1', node)
         ctld_port, d_port = free_ports(2)
         with open(self.conf, 'w') as f:
             f.write(f"""# one-node Slurm for tests/check_slurm.py
 ClusterName=sphwavetest
-SlurmctldHost={host}
+SlurmctldHost={host}(127.0.0.1)
 SlurmctldPort={ctld_port}
 SlurmdPort={d_port}
 SlurmUser=root
@@ -177,14 +181,99 @@ PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
         shutil.rmtree(self.tmp, ignore_errors=True)
 
 
-def jobs(cluster):
-    """Every job Slurm still knows (MinJobAge keeps finished ones): dicts of scontrol's fields."""
-    out = cluster.run(['scontrol', 'show', 'job', '-o'], check=False)
-    res = []
-    for line in out.splitlines():
-        if 'JobId=' in line:
-            res.append(dict(re.findall(r'(\w+)=(\S*)', line)))
-    return sorted(res, key=lambda j: int(j['JobId']))
+    sched = 'slurm'
+
+    def describe(self):
+        return f'one-node Slurm up in {self.tmp} ({self.run(["sinfo", "-h", "-o", "%N %c CPUs %T"]).strip()})'
+
+    def active(self):
+        return self.run(['squeue', '-h', '-t', 'PD,R,CF,CG', '-o', '%i'], check=False).split()
+
+    def jobs(self):
+        """Every job Slurm still knows (MinJobAge keeps finished ones): dicts of scontrol's fields."""
+        out = self.run(['scontrol', 'show', 'job', '-o'], check=False)
+        res = []
+        for line in out.splitlines():
+            if 'JobId=' in line:
+                res.append(dict(re.findall(r'(\w+)=(\S*)', line)))
+        return sorted(res, key=lambda j: int(j['JobId']))
+
+
+STANDIN_QSUB = r"""#!/usr/bin/env bash
+# Stand-in qsub of tests/check_slurm.py --scheduler pbs-standin: runs the job script as a detached "job" in a
+# session of its own with the -v variables, PBS_JOBID and the walltime of -l walltime=: at the walltime it sends
+# SIGTERM to the job's session and SIGKILL 2 s later (PBS's kill_delay); honours -W depend=afterany:ID.
+set -euo pipefail
+dir=@DIR@
+vars="" out="" wall="" dep=""
+while [ $# -gt 1 ]; do
+  case $1 in
+    -v) vars=$2; shift 2 ;;
+    -o) out=$2; shift 2 ;;
+    -l) case $2 in walltime=*) wall=${2#walltime=} ;; esac; shift 2 ;;
+    -W) dep=${2#depend=afterany:}; shift 2 ;;
+    -V) shift ;;
+    *) shift 2 ;;
+  esac
+done
+script=$1
+id=$(( $(cat "$dir/counter" 2> /dev/null || echo 0) + 1 )); echo "$id" > "$dir/counter"
+IFS=: read -r h m sec <<< "$wall"; wall_s=$(( 10#$h * 3600 + 10#$m * 60 + 10#$sec ))
+touch "$dir/$id.queued"
+(
+  while [ -n "$dep" ] && [ -e "$dir/${dep%%.*}.queued" ]; do sleep 0.5; done
+  IFS=, read -r -a kv <<< "$vars"
+  start=$(date +%s)
+  env "${kv[@]}" PBS_JOBID="$id.standin" setsid bash "$script" > "${out%/}/$id.standin.OU" 2>&1 &
+  jp=$!
+  ( sleep "$wall_s"; kill -0 "$jp" 2> /dev/null && { echo killed > "$dir/$id.walltime"; kill -TERM -- "-$jp";
+    sleep 2; kill -KILL -- "-$jp"; } ) 2> /dev/null &
+  rc=0; wait "$jp" || rc=$?
+  echo "$rc $(( $(date +%s) - start ))" > "$dir/$id.rc"
+  rm -f "$dir/$id.queued"
+) > /dev/null 2>&1 < /dev/null &
+echo "$id.standin"
+"""
+
+
+class StandinPBS:
+    """scripts/pbs/sphwave.pbs under a stand-in qsub (STANDIN_QSUB): no PBS server, the job script's own logic."""
+    sched = 'pbs'
+
+    def __init__(self):
+        self.tmp = tempfile.mkdtemp(prefix='sphpbs.')
+        os.makedirs(os.path.join(self.tmp, 'bin'))
+        q = os.path.join(self.tmp, 'bin', 'qsub')
+        with open(q, 'w') as f:
+            f.write(STANDIN_QSUB.replace('@DIR@', self.tmp))
+        os.chmod(q, 0o755)
+        self.env = dict(os.environ, PATH=os.path.join(self.tmp, 'bin') + os.pathsep + os.environ['PATH'])
+        self.env.pop('SLURM_CONF', None)
+
+    def start(self):
+        pass
+
+    def describe(self):
+        return f'stand-in qsub in {self.tmp}/bin'
+
+    def active(self):
+        return [os.path.basename(f).split('.')[0] for f in glob.glob(os.path.join(self.tmp, '*.queued'))]
+
+    def jobs(self):
+        res = []
+        for f in sorted(glob.glob(os.path.join(self.tmp, '*.rc')), key=lambda f: int(os.path.basename(f).split('.')[0])):
+            i = os.path.basename(f).split('.')[0]
+            rc, secs = open(f).read().split()
+            killed = os.path.exists(os.path.join(self.tmp, f'{i}.walltime'))
+            res.append({'JobId': i, 'JobState': 'KILLED_AT_WALLTIME' if killed else 'COMPLETED',
+                        'ExitCode': f'{rc}:0', 'RunTime': f'{secs} s', 'TimeLimit': '-'})
+        return res
+
+    def dump_logs(self):
+        pass
+
+    def stop(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
 
 
 def compare_runs(ref, run, rtol):
@@ -224,6 +313,8 @@ def compare_runs(ref, run, rtol):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--scheduler', choices=('slurm', 'pbs-standin'), default='slurm',
+                    help='a real one-node Slurm, or scripts/pbs/sphwave.pbs under a stand-in qsub')
     ap.add_argument('--sphwave', required=True)
     ap.add_argument('--mpiexec', default='mpirun')
     ap.add_argument('--workdir', required=True)
@@ -240,10 +331,12 @@ def main():
     solver = a.solver[1:] if a.solver[:1] == ['--'] else a.solver
 
     need = [c for c in ('munged', 'slurmctld', 'slurmd', 'sbatch', 'squeue', 'scontrol', 'sinfo') if not shutil.which(c)]
-    if need:
+    if a.scheduler != 'slurm':
+        pass
+    elif need:
         log(f'SKIP: not installed: {" ".join(need)} (Debian: apt-get install slurm-wlm munge)')
         return SKIP
-    if os.geteuid() != 0:
+    elif os.geteuid() != 0:
         log('SKIP: the one-node cluster runs its daemons as root; run as root')
         return SKIP
 
@@ -274,10 +367,10 @@ def main():
         tfinal *= 2
     solver = solver + ['-sph_tfinal', repr(tfinal)]
 
-    cl = Cluster()
+    cl = Cluster() if a.scheduler == 'slurm' else StandinPBS()
     try:
         cl.start()
-        log(f'one-node Slurm up in {cl.tmp} ({cl.run(["sinfo", "-h", "-o", "%N %c CPUs %T"]).strip()})')
+        log(cl.describe())
         # -J: the job name; the chain's own options file and overrides are the solver's arguments
         opts = [s for s in solver]
         if '-options_file' not in opts:
@@ -288,7 +381,7 @@ def main():
         cenv = dict(cl.env, **{k: env[k] for k in ('OMPI_ALLOW_RUN_AS_ROOT', 'OMPI_ALLOW_RUN_AS_ROOT_CONFIRM')},
                     SPHWAVE_BIN=os.path.abspath(a.sphwave), SPHWAVE_MPIRUN=a.mpiexec)
         t0 = time.time()
-        r = subprocess.run([os.path.join(ROOT, 'scripts', 'cluster_submit.sh'), '-s', 'slurm', '-o', ofile,
+        r = subprocess.run([os.path.join(ROOT, 'scripts', 'cluster_submit.sh'), '-s', cl.sched, '-o', ofile,
                             '-n', str(a.ranks), '-N', '1', '-t', a.time, '-m', str(a.margin), '-r', str(a.max_jobs),
                             '-d', chain, '-J', 'sphwave-test', '--'] + rest + ['-quiet'],
                            env=cenv, capture_output=True, text=True)
@@ -305,7 +398,7 @@ def main():
                 for line in text[last_len:].splitlines():
                     log(f'  +{time.time() - t0:5.0f} s  {line}')
                 last_len = len(text)
-            active = cl.run(['squeue', '-h', '-t', 'PD,R,CF,CG', '-o', '%i'], check=False).split()
+            active = cl.active()
             lines = text.strip().splitlines()
             if lines and any(e in lines[-1] for e in ended) and not active:
                 break
@@ -317,7 +410,7 @@ def main():
         t_chain = time.time() - t0
 
         fails = []
-        js = jobs(cl)
+        js = cl.jobs()
         for j in js:
             log(f'  job {j["JobId"]}: {j.get("JobState")} exit {j.get("ExitCode")} run time {j.get("RunTime")} '
                 f'limit {j.get("TimeLimit")}')
@@ -344,7 +437,7 @@ def main():
         f2, worst = compare_runs(ref, chain, a.rtol)
         fails += f2
         n_snap = len(sphout.snapshots(chain))
-        for f in sorted(glob.glob(os.path.join(chain, 'cluster', '*.out')))[:1]:
+        for f in sorted(glob.glob(os.path.join(chain, 'cluster', '*.out')) + glob.glob(os.path.join(chain, 'cluster', '*.OU')))[:1]:
             print(f'--- {f} (first job\'s output, last lines)\n' + '\n'.join(open(f).read().splitlines()[-8:]))
         log(f'chain: {starts} jobs, {resubmits} resubmission(s), {signals} warning signal(s), {t_chain:.0f} s '
             f'(uninterrupted {t_ref:.0f} s); {n_snap} snapshots; largest difference from the uninterrupted run '
