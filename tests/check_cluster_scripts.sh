@@ -41,6 +41,8 @@ expect_error "-N 3: more nodes than the 2 ranks" -s slurm -o "$opts" -n 2 -N 3
 expect_error "-s lsf" -s lsf -o "$opts"
 expect_error "-r 0" -s slurm -o "$opts" -r 0
 expect_error "give the output directory as -d" -s slurm -o "$opts" -d "$work/x" -- -output_dir y
+mkdir -p "$work/old"; : > "$work/old/checkpoint.h5"
+expect_error "has the checkpoint of an earlier run: continue it with" -s slurm -o "$opts" -d "$work/old"
 expect_error "unknown argument '-z'" -z
 expect_error "not a directory written by" --continue "$work"
 
