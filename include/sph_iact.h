@@ -36,7 +36,7 @@ typedef struct {
   PetscReal h, eta2;              /* eta^2 = 0.01 h^2 */
   PetscReal alpha_c0[2], beta[2]; /* viscosity Pi = (-alpha c0 mu + beta mu^2) / rho_bar; [1] fluid-boundary pairs */
   PetscReal dcoef, hydro[2];      /* diffusion: 2 delta h c0; rho0/c0^2 (-f) for the hydrostatic part */
-  PetscReal kf[2];                /* the kernel's constants: sph_kernel_f_pre */
+  PetscReal kf[4];                /* the kernel's constants: sph_kernel_f_r2 */
 } SPHIactConsts;
 
 /* One pair of eq. 4, dx = x_i - x_j, r2 = |dx|^2 < 4 h^2. visc, diff and kgc are compile-time constants at each
@@ -47,7 +47,7 @@ typedef struct {
 static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactConsts *c, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, PetscReal r2, SPHRate *ri, SPHRate *rj, const int visc, const int diff, const int kgc)
 {
   if (pi->kind != SPH_KIND_FLUID && pj->kind != SPH_KIND_FLUID) return;
-  const PetscReal r = PetscSqrtReal(r2), F = sph_kernel_f_pre(r, c->h, c->kf);
+  const PetscReal F = sph_kernel_f_r2(r2, c->kf);
   const PetscReal gx = F * dx, gy = F * dy; /* grad_i W_ij */
   PetscReal       Gx = gx, Gy = gy;         /* the gradient in the momentum equation: corrected by (L_i + L_j)/2 */
   if (kgc) {

@@ -17,8 +17,8 @@ PetscErrorCode InputCheckUnusedOptions(MPI_Comm comm);
 /* Warnings (rank 0, the run goes on) for a resolution that cannot give a usable answer: fewer than 5 spacings over
    the representative depth H, a sound speed below 10 times the free-fall speed sqrt(2 g H). */
 PetscErrorCode InputWarnResolution(MPI_Comm comm, PetscReal H, PetscReal dx, PetscReal c0, PetscReal g);
-/* Warning (rank 0) for fewer wall rows than the kernel reaches from the first fluid row at h = hcoef dx: the fluid
-   next to a wall then sees a truncated kernel. */
+/* Warning (rank 0) for a wall whose rows hold under 95 % of the kernel weight a fluid particle next to it should
+   see there (sph_kernel_wall_share): 1 row at h >= 1.5 dx. */
 PetscErrorCode InputWarnWallRows(MPI_Comm comm, PetscInt rows, PetscReal hcoef);
 /* The closest of n names to s by edit distance (for the suggestions; pure, for the tests); NULL if none is
    within max edits. */

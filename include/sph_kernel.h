@@ -33,20 +33,37 @@ static inline double sph_kernel_f(double r, double h)
   if (q < 2.0) { const double t = 2.0 - q; return -0.75 * s / h * t * t / r; }
   return 0.0;
 }
-/* F with its constants computed once: kf[0] = sigma / h^2, kf[1] = -0.75 sigma / h (sph_kernel_f_consts); the
-   same operations in the same order as sph_kernel_f, so the same bits. */
-static inline void sph_kernel_f_consts(double h, double kf[2])
+/* F from r^2 as the pair sums use it, constants computed once (sph_kernel_f_consts): kf = {sigma / h^2,
+   -0.75 sigma / h, 1 / h, h^2}. The branch tests r^2 rather than q, so it is decided without waiting for the square
+   root, and q = r (1/h) saves a division: the same function as sph_kernel_f to a few ulp, not the same bits. */
+static inline void sph_kernel_f_consts(double h, double kf[4])
 {
   const double s = sph_kernel_sigma(h);
   kf[0] = s / (h * h);
   kf[1] = -0.75 * s / h;
+  kf[2] = 1.0 / h;
+  kf[3] = h * h;
 }
 
-static inline double sph_kernel_f_pre(double r, double h, const double kf[2])
+static inline double sph_kernel_f_r2(double r2, const double kf[4])
 {
-  const double q = r / h;
-  if (q < 1.0) return kf[0] * (-3.0 + 2.25 * q);
+  const double r = sqrt(r2), q = r * kf[2];
+  if (r2 < kf[3]) return kf[0] * (-3.0 + 2.25 * q);
   if (q < 2.0) { const double t = 2.0 - q; return kf[1] * t * t / r; }
   return 0.0;
+}
+/* The share of the kernel's weight in a wall of `rows` rows that a particle on the first fluid row sees, of what
+   a wall as deep as the support would give: walls continue the lattice (spacing dx, h = hcoef dx), the first wall
+   row a spacing from the particle. 0.96 for 1 row at h = 1.3 dx, 0.975 for 2 rows at h = 2 dx, 0.73 for 1 row. */
+static inline double sph_kernel_wall_share(double hcoef, int rows)
+{
+  double in = 0, all = 0;
+  for (int j = 1; j <= (int)ceil(2 * hcoef); j++) {
+    double row = 0;
+    for (int i = -(int)ceil(2 * hcoef); i <= (int)ceil(2 * hcoef); i++) row += sph_kernel_w(sqrt((double)(i * i + j * j)), hcoef);
+    all += row;
+    if (j <= rows) in += row;
+  }
+  return all > 0 ? in / all : 1.0;
 }
 #endif

@@ -33,6 +33,7 @@ typedef struct {
   PetscReal      imbalance_pairs, imbalance_particles;
   PetscInt64     ghosts, ghosts_max;  /* ghost copies received, all ranks and the largest rank */
   PetscInt       ghost_record;        /* bytes per ghost in the halo messages */
+  PetscInt       list_reuses;         /* evaluations that reused the last pair list, ghosts and slots */
 } RunSummary;
 
 /* Creates -output_dir and starts diagnostics.csv (collective). */

@@ -42,6 +42,22 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
   }
 }
 
+/* The same pairs from the pair list (CellListBuildPairs), those closer than sqrt(rc2) now. */
+static inline __attribute__((always_inline)) void CellListForEachListedPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)
+{
+  const PetscReal *x = cl->x, *y = cl->y;
+  const PetscInt  *pstart = cl->pstart, *pj = cl->pj, n = cl->n;
+
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal xi = x[i], yi = y[i];
+    for (PetscInt k = pstart[i]; k < pstart[i + 1]; k++) {
+      const PetscInt  j  = pj[k];
+      const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+      if (r2 < rc2) fn(ctx, i, j, dx, dy, r2);
+    }
+  }
+}
+
 /* Every (owned boundary particle i, fluid particle j) pair closer than sqrt(rc2), from i's side only (full stencil):
    for sums that only the boundary particles need. */
 static inline __attribute__((always_inline)) void CellListForEachBoundaryFluidPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)

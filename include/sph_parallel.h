@@ -64,6 +64,9 @@ PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, PetscInt fields, Halo
 PetscErrorCode HaloDestroy(Halo *halo);
 /* Sends copies of owned particles within radius of each neighbour's box; afterwards halo->ghost holds nghost. */
 PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *own);
+/* The same ghosts again with their owners' current values (the same particles, moved: no search, no counts);
+   collective over the neighbours, as HaloExchange. */
+PetscErrorCode HaloRefresh(Halo *halo, const Decomp *dec, const ParticleView *own);
 
 /* Owned and ghost particles sorted by cell (counting sort), so the pair loops read contiguous memory, fluid first
    in each cell so that the loops never visit a pair of two boundary particles. Only where each particle is and
@@ -82,6 +85,9 @@ typedef struct {
   PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;
   PetscReal *x, *y;
+  /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once */
+  PetscBool  listed;
+  PetscInt  *pstart, *pj, pcap, pscap;
 } CellList;
 
 /* Cells of the rank's box widened by radius (the halo's) on every side, as narrow as support (2h) allows: finer
@@ -91,6 +97,15 @@ PetscErrorCode CellListDestroy(CellList *cl);
 /* Counting sort of n owned particles (x interleaved, kinds kind) and ng ghosts (xg, kindg) into cl. NULL kinds:
    every particle counts as fluid (no pair is skipped). */
 PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg);
+/* The pairs of the pair loop's rules (each once, at least one side owned, never two boundary particles) closer
+   than sqrt(rl2), by slot; rl2 beyond the support by a skin, so the list serves while no particle has moved half
+   the skin. The cells must be at least sqrt(rl2) wide. */
+PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2);
+/* The largest move of an owned particle (x interleaved, as for CellListBuild) since its slot's position. */
+PetscReal      CellListMaxMove(const CellList *cl, const PetscReal *x);
+/* New positions of the same owned particles and ghosts into their slots. The cells are then stale, but every pair
+   within the support is still in neighbouring cells while no particle has moved half the cells' extra width. */
+void           CellListRefresh(CellList *cl, const PetscReal *x, const PetscReal *xg);
 /* The most particles in any cell's 3 x 3 block: a bound on the neighbours of one particle. */
 PetscInt       CellListStencilMax(const CellList *cl);
 

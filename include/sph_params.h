@@ -8,6 +8,7 @@ typedef struct {
   PetscReal dx;         /* particle spacing, m */
   PetscReal hcoef;      /* h = hcoef * dx */
   PetscReal h;          /* smoothing length, m (derived) */
+  PetscReal list_skin;  /* pair list reach beyond 2h as a fraction of h; 0: no list */
   PetscReal skin;       /* extra cell width as a fraction of 2h: particles may drift skin*h before a migration */
   /* fluid */
   PetscReal rho0;       /* reference density, kg/m^3 */
@@ -54,9 +55,6 @@ extern const PetscInt      SPHParamTableSize;
 
 /* Reads every -sph_* / -output_* option (with -help text), checks ranges with messages naming the option. */
 PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par);
-/* Rows of wall particles within the kernel's support 2h = 2 hcoef dx of the first fluid row (a spacing from the
-   first wall row): ceil(2 hcoef) - 1; the rounding tolerance keeps 2h = 4 dx at 3 rows. */
-static inline PetscInt SPHWallRowsReached(PetscReal hcoef) { return (PetscInt)PetscCeilReal(2.0 * hcoef - 1e-9) - 1; }
 /* Derives B and c0 from the representative depth H of the scene. */
 PetscErrorCode SPHParamsSetDepth(SPHParams *par, PetscReal H);
 #endif

@@ -42,6 +42,7 @@ typedef struct Sim {
   PetscInt    nremoved;           /* fluid particles that left an open tank over its walls, all ranks */
   PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
+  PetscInt    nreused;            /* evaluations that reused the pair list, ghosts and slots of the one before */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
   CheckpointOptions ckpt;         /* -checkpoint_*, -restart */

@@ -66,15 +66,15 @@ for pat in [r"^sphwave: warning: the depth H = [0-9.]+ m is 4 particle spacings"
         fails.append(f'coarse breaking.opts: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
 print('coarse breaking.opts: ' + ' | '.join(l for l in out.splitlines() if 'warning' in l))
 
-# fewer wall rows than the kernel reaches: a warning, and the run goes on
-run = subprocess.run(base + ['-sph_hcoef', '2', '-sph_wall_rows', '2', '-dry_run'], capture_output=True, text=True, timeout=120)
+# a wall too thin for the kernel: a warning, and the run goes on; the shipped h = 2 dx with 2 rows is fine
+run = subprocess.run(base + ['-sph_hcoef', '2', '-sph_wall_rows', '1', '-dry_run'], capture_output=True, text=True, timeout=120)
 out = run.stdout + run.stderr
-pat = r'^sphwave: warning: -sph_wall_rows 2 is fewer than the 3 rows the kernel reaches at h = 2\.? dx'
+pat = r'^sphwave: warning: -sph_wall_rows 1 holds 73 % of the kernel weight .* at h = 2\.? dx'
 if run.returncode != 0 or not re.search(pat, out, re.M):
-    fails.append(f'-sph_wall_rows 2 at h = 2 dx: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
+    fails.append(f'-sph_wall_rows 1 at h = 2 dx: exit {run.returncode}, no line matching {pat!r} in:\n{out}')
 run = subprocess.run(base + ['-sph_hcoef', '2', '-dry_run'], capture_output=True, text=True, timeout=120)
 if 'warning' in run.stdout + run.stderr:
-    fails.append(f'h = 2 dx with the wall rows left to the default warns:\n{run.stdout + run.stderr}')
+    fails.append(f'h = 2 dx with the default 2 wall rows warns:\n{run.stdout + run.stderr}')
 print('wall rows: ' + ' | '.join(l for l in out.splitlines() if 'warning' in l))
 
 # a snapshot that cannot be written mid-run (something else has its name): one line, status 1, the snapshots

@@ -35,6 +35,19 @@ START_TEST(kernel_normalisation)
 }
 END_TEST
 
+/* The share of the kernel weight a wall of R rows holds for a particle on the first fluid row: all of it once the
+   rows reach the support, growing with the rows, and the values the start-up warning's 95 % is set against. */
+START_TEST(kernel_wall_share)
+{
+  ck_assert(fabs(sph_kernel_wall_share(1.3, 1) - 0.9596) < 1e-4);
+  ck_assert(fabs(sph_kernel_wall_share(2.0, 1) - 0.7346) < 1e-4);
+  ck_assert(fabs(sph_kernel_wall_share(2.0, 2) - 0.9752) < 1e-4);
+  ck_assert(sph_kernel_wall_share(1.3, 2) == 1.0 && sph_kernel_wall_share(2.0, 3) == 1.0);
+  for (double hc = 0.8; hc <= 3.0; hc += 0.1)
+    for (int R = 1; R < 8; R++) ck_assert(sph_kernel_wall_share(hc, R + 1) >= sph_kernel_wall_share(hc, R));
+}
+END_TEST
+
 START_TEST(kernel_gradient_matches_fd)
 {
   const double h = 0.7, e = 1e-6;
@@ -58,17 +71,23 @@ START_TEST(kernel_support)
 }
 END_TEST
 
-/* The precomputed forms the pair sums use give exactly the values of the plain ones. */
-START_TEST(precomputed_forms_are_bitwise_equal)
+/* The precomputed forms the pair sums use: the kernel's F from r^2 equals the plain one to round-off (its branch
+   tests r^2 against h^2), also just either side of q = 1 and 0 beyond the support; the diffusion term exactly. */
+START_TEST(precomputed_forms_agree)
 {
   for (double h = 0.001; h < 2.0; h *= 1.37) {
-    double kf[2];
+    double kf[4];
     sph_kernel_f_consts(h, kf);
     for (double r = 1e-3 * h; r < 2.2 * h; r += 0.0137 * h) {
-      ck_assert_msg(sph_kernel_f_pre(r, h, kf) == sph_kernel_f(r, h), "F at h = %g, r = %g", h, r);
+      ck_assert_msg(fabs(sph_kernel_f_r2(r * r, kf) - sph_kernel_f(r, h)) <= 1e-13 * fabs(sph_kernel_f(0.0, h)), "F at h = %g, r = %g", h, r);
       const double rho_i = 1000 + 7 * r / h, rho_j = 1003 - 5 * r / h, m = 0.37 * h * h;
       ck_assert(sph_diffusion_rate_v(0.3, rho_i, rho_j, m / rho_j, 0.2, -r, r * r, 0.01 * h * h) == sph_diffusion_rate(0.3, rho_i, rho_j, m, 0.2, -r, r * r, 0.01 * h * h));
     }
+    for (double e = -1e-9; e <= 1e-9; e += 1e-10) {
+      const double r = h * (1 + e);
+      ck_assert(fabs(sph_kernel_f_r2(r * r, kf) - sph_kernel_f(r, h)) <= 1e-12 * fabs(sph_kernel_f(0.0, h)));
+    }
+    ck_assert(sph_kernel_f_r2(4.0 * h * h * (1 + 1e-15), kf) == 0.0);
   }
 }
 END_TEST
@@ -193,7 +212,8 @@ int main(void)
   tcase_add_test(tc, kernel_normalisation);
   tcase_add_test(tc, kernel_gradient_matches_fd);
   tcase_add_test(tc, kernel_support);
-  tcase_add_test(tc, precomputed_forms_are_bitwise_equal);
+  tcase_add_test(tc, precomputed_forms_agree);
+  tcase_add_test(tc, kernel_wall_share);
   tcase_add_test(tc, eos_round_trip_and_sound_speed);
   tcase_add_test(tc, predictor_corrector_second_order);
   tcase_add_test(tc, damping_zone_profile);

@@ -156,9 +156,9 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   cellw     = 2.0 * sim->par.h * (1.0 + sim->par.skin);
   skin_dist = 0.5 * (cellw - 2.0 * sim->par.h);
   PetscCall(Decompose(sim, cellw));
-  PetscCall(HaloCreate(comm, 2.0 * sim->par.h + skin_dist, SPH_FIELD_GHOST | (sim->par.reproducible ? SPH_FIELD_ORDER : 0), &sim->halo));
+  PetscCall(HaloCreate(comm, 2.0 * sim->par.h + skin_dist + sim->par.list_skin * sim->par.h, SPH_FIELD_GHOST | (sim->par.reproducible ? SPH_FIELD_ORDER : 0), &sim->halo));
   sim->slots.ordered = sim->par.reproducible;
-  PetscCall(CellListCreate(&sim->dec, sim->halo.radius, 2.0 * sim->par.h, &sim->cl));
+  PetscCall(CellListCreate(&sim->dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
   PetscCall(Lay(sim));
   PetscCall(MigratorCreate(sim->sw, skin_dist, sim->par.cfl, sim->par.h, sim->par.c0, &sim->mig));
   for (int d = 0; d < 2; d++) {

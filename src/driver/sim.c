@@ -1,5 +1,6 @@
-/* The time step, phase by phase. Data flows one way: migrate (only when needed) -> halo -> cell list -> sums ->
-   predictor -> bodies -> halo -> cell list -> sums -> corrector -> final values -> bodies. */
+/* The time step, phase by phase. Data flows one way: migrate (only when needed) -> halo -> cell list and pair list
+   -> sums -> predictor -> bodies -> ghosts' new values -> sums over the same list -> corrector -> final values ->
+   bodies. */
 #include "sph_sim.h"
 #include "sph_integrator.h"
 
@@ -61,7 +62,7 @@ static PetscErrorCode Recut(Sim *sim)
   PetscCall(DecompRecut(dec, hist, hist + dec->M));
   PetscCall(PetscFree(hist));
   PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
-  PetscCall(CellListCreate(dec, sim->halo.radius, 2.0 * sim->par.h, &sim->cl));
+  PetscCall(CellListCreate(dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
   sim->mig.force = PETSC_TRUE;
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, dec, sim->vmax_prev, sim->step, sim->t, &migrated));
   sim->nrebalance++;
@@ -108,8 +109,10 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
   PetscFunctionReturn(0);
 }
 
-/* Rates of the current particles at time t: halo, cell list, sums of eq. 4, then the body force on the fluid. */
-static PetscErrorCode Evaluate(Sim *sim, PetscReal t)
+/* Rates of the current particles at time t: halo, cell list, sums of eq. 4, then the body force on the fluid.
+   reuse: the particles are those of the last evaluation, moved (the corrector's stage): with a pair list whose
+   skin still covers every move, its slots, ghosts and pairs serve again with the new values. */
+static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
 {
   ParticleView P;
   PetscReal    f[2];
@@ -117,11 +120,24 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t)
   PetscFunctionBeginUser;
   PetscCall(sim->scene.body_force(&sim->scene, &sim->par, t, f));
   PetscCall(SimGetParticles(sim, &P));
+  reuse = reuse && sim->cl.listed && sim->rates_valid ? PETSC_TRUE : PETSC_FALSE;
+  if (reuse) { /* while no particle of any rank has moved half the skin, every pair within 2h is listed */
+    PetscReal dmax = CellListMaxMove(&sim->cl, P.x);
+    if (sim->size > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
+    if (2.0 * dmax >= sim->par.list_skin * sim->par.h) reuse = PETSC_FALSE;
+  }
   PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
-  PetscCall(HaloExchange(&sim->halo, &sim->dec, &P));
+  if (reuse) PetscCall(HaloRefresh(&sim->halo, &sim->dec, &P));
+  else PetscCall(HaloExchange(&sim->halo, &sim->dec, &P));
   PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
   PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
-  PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
+  if (reuse) {
+    CellListRefresh(&sim->cl, P.x, sim->halo.ghost.x);
+    sim->nreused++;
+  } else {
+    PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
+    if (sim->par.list_skin > 0 && !sim->par.reproducible) PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+  }
   PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
   PetscCall(SimRestoreParticles(sim, &P));
@@ -381,11 +397,11 @@ PetscErrorCode SimStep(Sim *sim)
   PetscFunctionBeginUser;
   PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT, sim->fault.step);
   PetscCall(PhaseMigrate(sim));
-  PetscCall(Evaluate(sim, t));                /* rates at stage n */
+  PetscCall(Evaluate(sim, t, PETSC_FALSE));   /* rates at stage n */
   PetscCall(PhaseTimeStep(sim, &dt));
   PetscCall(PhasePredict(sim, dt));           /* eq. 8 */
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
-  PetscCall(Evaluate(sim, t + 0.5 * dt));     /* rates at stage n+1/2 */
+  PetscCall(Evaluate(sim, t + 0.5 * dt, PETSC_TRUE)); /* rates at stage n+1/2 */
   PetscCall(PhaseCorrect(sim, dt));           /* eq. 9 */
   PetscCall(PhaseFinish(sim, dt, t + dt, &worst, &cause)); /* eq. 10 */
   PetscCall(PhaseCheck(sim, worst, cause, t + dt));
@@ -403,7 +419,7 @@ PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2])
   PetscReal       loc[2 * SPH_MAX_BODIES];
 
   PetscFunctionBeginUser;
-  if (!sim->rates_valid) PetscCall(Evaluate(sim, sim->t)); /* at t = 0, before the first step */
+  if (!sim->rates_valid) PetscCall(Evaluate(sim, sim->t, PETSC_FALSE)); /* at t = 0, before the first step */
   rate = sim->slots.rate;
   PetscCall(PetscArrayzero(loc, 2 * SPH_MAX_BODIES));
   PetscCall(SimGetParticles(sim, &P));

@@ -382,7 +382,7 @@ static PetscErrorCode RestoreCuts(Sim *sim, const PetscInt64 *cuts)
   for (PetscInt i = 0; i <= dec->pm; i++) PetscCheck(dec->cx[i] == cuts[i], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
   for (PetscInt j = 0; j <= dec->pn; j++) PetscCheck(dec->cy[j] == cuts[dec->pm + 1 + j], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
   PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
-  PetscCall(CellListCreate(dec, sim->halo.radius, 2.0 * sim->par.h, &sim->cl));
+  PetscCall(CellListCreate(dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
   PetscFunctionReturn(0);
 }
 

@@ -25,6 +25,8 @@ PetscErrorCode CellListDestroy(CellList *cl)
   PetscFunctionBeginUser;
   PetscCall(PetscFree5(cl->cell, cl->src, cl->slot, cl->x, cl->y));
   PetscCall(PetscFree5(cl->start, cl->nown, cl->cursor, cl->fend, cl->bcursor));
+  PetscCall(PetscFree(cl->pstart));
+  PetscCall(PetscFree(cl->pj));
   PetscFunctionReturn(0);
 }
 
@@ -47,6 +49,7 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
   PetscCall(Reserve(cl, ntot));
   cl->n      = ntot;
   cl->nowned = n;
+  cl->listed = PETSC_FALSE;
   for (PetscInt c = 0; c <= ncell; c++) cl->start[c] = 0;
   for (PetscInt c = 0; c < ncell; c++) cl->nown[c] = cl->fend[c] = 0;
   for (PetscInt q = 0; q < ntot; q++) {
@@ -87,4 +90,76 @@ PetscInt CellListStencilMax(const CellList *cl)
       best = PetscMax(best, n);
     }
   return best;
+}
+
+PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
+{
+  /* half stencil as in CellListForEachPair, but i outermost so that each slot's partners are contiguous */
+  static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const PetscInt   gx = cl->gx, gy = cl->gy, nowned = cl->nowned;
+  const PetscInt  *src = cl->src, *start = cl->start, *fend = cl->fend;
+  const PetscReal *x = cl->x, *y = cl->y;
+  PetscInt         np = 0;
+
+  PetscFunctionBeginUser;
+  if (cl->pscap < cl->n + 1) {
+    PetscCall(PetscFree(cl->pstart));
+    cl->pscap = cl->cap + 1;
+    PetscCall(PetscMalloc1(cl->pscap, &cl->pstart));
+  }
+  for (PetscInt s = 0; s <= cl->n; s++) cl->pstart[s] = 0;
+  for (PetscInt cj = 0; cj < gy; cj++) {
+    for (PetscInt ci = 0; ci < gx; ci++) {
+      const PetscInt c = ci + gx * cj;
+      for (PetscInt i = start[c]; i < start[c + 1]; i++) {
+        const PetscReal xi = x[i], yi = y[i];
+        const int       oi = src[i] < nowned, fi = i < fend[c];
+        cl->pstart[i] = np;
+        for (int o = 0; o < 5; o++) {
+          const PetscInt di = ci + off[o][0], dj = cj + off[o][1];
+          if (di < 0 || di >= gx || dj >= gy) continue;
+          const PetscInt d = di + gx * dj;
+          if (!cl->nown[c] && !cl->nown[d]) continue;
+          const PetscInt jend = fi ? start[d + 1] : fend[d];
+          if (np + (jend - start[d]) > cl->pcap) { /* room for this whole cell's worth */
+            PetscInt *n;
+            cl->pcap = 2 * cl->pcap + (jend - start[d]) + 16 * cl->n;
+            PetscCall(PetscMalloc1(cl->pcap, &n));
+            PetscCall(PetscArraycpy(n, cl->pj, np));
+            PetscCall(PetscFree(cl->pj));
+            cl->pj = n;
+          }
+          for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
+            if (!oi && src[j] >= nowned) continue;
+            const PetscReal dx = xi - x[j], dy = yi - y[j];
+            if (dx * dx + dy * dy < rl2) cl->pj[np++] = j;
+          }
+        }
+      }
+    }
+  }
+  cl->pstart[cl->n] = np;
+  cl->listed        = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+PetscReal CellListMaxMove(const CellList *cl, const PetscReal *x)
+{
+  PetscReal d2 = 0;
+  for (PetscInt q = 0; q < cl->nowned; q++) {
+    const PetscInt  s  = cl->slot[q];
+    const PetscReal ex = x[2 * q] - cl->x[s], ey = x[2 * q + 1] - cl->y[s];
+    d2                 = PetscMax(d2, ex * ex + ey * ey);
+  }
+  return PetscSqrtReal(d2);
+}
+
+void CellListRefresh(CellList *cl, const PetscReal *x, const PetscReal *xg)
+{
+  for (PetscInt q = 0; q < cl->n; q++) {
+    const PetscInt   s = cl->slot[q];
+    const PetscReal *r = q < cl->nowned ? &x[2 * q] : &xg[2 * (q - cl->nowned)];
+    cl->x[s]           = r[0];
+    cl->y[s]           = r[1];
+  }
 }

@@ -89,6 +89,33 @@ static PetscErrorCode ReserveGhosts(Halo *halo, PetscInt n)
   PetscFunctionReturn(0);
 }
 
+/* The packed records to the neighbours (by direction, as counted in nsend/nrecv) and the received ones unpacked
+   into the ghost view; tags from base. */
+static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base)
+{
+  PetscInt    soff[10], roff[10];
+  MPI_Request req[16];
+  int         nreq = 0;
+
+  PetscFunctionBeginUser;
+  soff[0] = roff[0] = 0;
+  for (int k = 0; k < 9; k++) {
+    soff[k + 1] = soff[k] + halo->nsend[k];
+    roff[k + 1] = roff[k] + halo->nrecv[k];
+  }
+  for (int k = 0; k < 9; k++) {
+    if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
+    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nrecv[k] * halo->recsize), MPI_BYTE, dec->nb[k], base + 8 - k, halo->comm, &req[nreq++]));
+  }
+  for (int k = 0; k < 9; k++) {
+    if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
+    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nsend[k] * halo->recsize), MPI_BYTE, dec->nb[k], base + k, halo->comm, &req[nreq++]));
+  }
+  PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
+  for (PetscInt g = 0; g < roff[9]; g++) UnpackRecord(halo, halo->rbuf + (size_t)g * halo->recsize, &halo->ghost, g);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P)
 {
   const PetscInt   n = P->n;
@@ -153,19 +180,20 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P
   for (int k = 0; k < 9; k++) roff[k + 1] = roff[k] + halo->nrecv[k];
   total = roff[9];
   PetscCall(Reserve(&halo->rbuf, &halo->cap_recv, total, halo->recsize));
-  nreq = 0;
-  for (int k = 0; k < 9; k++) {
-    if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
-    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nrecv[k] * halo->recsize), MPI_BYTE, dec->nb[k], 16 + 8 - k, halo->comm, &req[nreq++]));
-  }
-  for (int k = 0; k < 9; k++) {
-    if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
-    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nsend[k] * halo->recsize), MPI_BYTE, dec->nb[k], 16 + k, halo->comm, &req[nreq++]));
-  }
-  PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
   halo->nghost = total;
   PetscCall(ReserveGhosts(halo, total));
-  for (PetscInt g = 0; g < total; g++) UnpackRecord(halo, halo->rbuf + (size_t)g * halo->recsize, &halo->ghost, g);
+  PetscCall(SendRecords(halo, dec, 16));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloRefresh(Halo *halo, const Decomp *dec, const ParticleView *P)
+{
+  PetscInt nsent = 0;
+
+  PetscFunctionBeginUser;
+  for (int k = 0; k < 9; k++) nsent += halo->nsend[k];
+  for (PetscInt r = 0; r < nsent; r++) PackRecord(halo, P, halo->sidx[r], halo->sbuf + (size_t)r * halo->recsize);
+  PetscCall(SendRecords(halo, dec, 48));
   PetscFunctionReturn(0);
 }
 

@@ -8,6 +8,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_hcoef", hcoef, SPH_PARAM_REAL, "Smoothing length h = hcoef * dx (1)"),
   ENTRY(NULL, h, SPH_PARAM_REAL, "smoothing length (m)"),
   ENTRY("-sph_skin", skin, SPH_PARAM_REAL, "Cell skin as a fraction of 2h: migration only after a particle moved skin*h (1)"),
+  ENTRY("-sph_list_skin", list_skin, SPH_PARAM_REAL, "Pair list: the pairs closer than 2h + list_skin h are listed at the step's first evaluation and both evaluations run over it, the second with the same ghosts and cells (while no particle has moved list_skin h / 2); 0: no list, each evaluation sorts anew and tests the cells' candidates (1)"),
   ENTRY("-sph_rho0", rho0, SPH_PARAM_REAL, "Reference density rho0 (kg/m^3)"),
   ENTRY("-sph_gamma", gamma, SPH_PARAM_REAL, "Tait exponent gamma (1)"),
   ENTRY("-sph_bcoef", bcoef, SPH_PARAM_REAL, "Tait coefficient: B = bcoef rho0 g H / gamma (1)"),
@@ -21,7 +22,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_delta", delta, SPH_PARAM_REAL, "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)"),
   ENTRY("-sph_delta_hydrostatic", delta_hydrostatic, SPH_PARAM_BOOL, "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)"),
   ENTRY("-sph_kgc", kgc, SPH_PARAM_BOOL, "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme"),
-  ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1); -1: as many as the kernel reaches from the first fluid row, ceil(2h/dx) - 1 and at least 2 (2 at h = 1.3 dx, 3 at h = 2 dx)"),
+  ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1)"),
   ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
   ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01, single particles reach 0.1 in an impact on a wall, a run at too large a time step passes 0.5"),
   ENTRY("-sph_rebalance", rebalance, SPH_PARAM_REAL, "Cut the domain anew where the particle work balances whenever, at a migration, the largest rank's work exceeds this many times the mean (1, > 1); 0 keeps the cuts of t = 0"),
@@ -44,6 +45,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->dx              = 0.0;
   par->hcoef           = 1.3;
   par->skin            = 0.2;
+  par->list_skin       = 0.1;
   par->rho0            = 1000.0;
   par->gamma           = 7.0;
   par->bcoef           = 200.0;
@@ -53,7 +55,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->visc_boundary   = 1.0;
   par->delta           = 0.0;
   par->delta_hydrostatic = PETSC_TRUE;
-  par->wall_rows       = -1;
+  par->wall_rows       = 2;
   par->boundary_clamp  = PETSC_FALSE;
   par->boundary_extrapolate = PETSC_FALSE;
   par->kgc             = PETSC_FALSE;
@@ -87,6 +89,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   }
   PetscCheck(par->dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_dx %g must be > 0 (particle spacing in m)", (double)par->dx);
   PetscCheck(par->hcoef >= 0.8 && par->hcoef <= 3.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_hcoef %g must be in [0.8, 3] (the seed: 1.2-1.3)", (double)par->hcoef);
+  PetscCheck(par->list_skin >= 0.0 && par->list_skin <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_list_skin %g must be in [0, 1]", (double)par->list_skin);
   PetscCheck(par->skin >= 0.0 && par->skin <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_skin %g must be in [0, 2]", (double)par->skin);
   PetscCheck(par->rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rho0 %g must be > 0 kg/m^3", (double)par->rho0);
   PetscCheck(par->gamma >= 1.0 && par->gamma <= 10.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_gamma %g must be in [1, 10]", (double)par->gamma);
@@ -95,14 +98,13 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCheck(par->alpha >= 0 && par->beta >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_alpha %g and -sph_beta %g must be >= 0", (double)par->alpha, (double)par->beta);
   PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must be in [0, 1] (usual 0.1)", (double)par->delta);
-  PetscCheck(par->wall_rows == -1 || (par->wall_rows >= 1 && par->wall_rows <= 8), comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_wall_rows %" PetscInt_FMT " must be in [1, 8], or -1 for the rows the kernel reaches", par->wall_rows);
+  PetscCheck(par->wall_rows >= 1 && par->wall_rows <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_wall_rows %" PetscInt_FMT " must be in [1, 8]", par->wall_rows);
   PetscCheck(par->rebalance == 0 || par->rebalance > 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rebalance %g must be 0 (never) or > 1 (the largest rank's work over the mean)", (double)par->rebalance);
   PetscCheck(par->max_density_dev > 0 && par->max_density_dev <= 10.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_max_density_dev %g must be in (0, 10] (weakly compressible flow stays near 0.01)", (double)par->max_density_dev);
   PetscCheck(par->cfl > 0 && par->cfl <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl %g must be in (0, 1]", (double)par->cfl);
   PetscCheck(par->tfinal >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_tfinal %g must be >= 0 s", (double)par->tfinal);
   PetscCheck(par->output_interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-output_interval %g must be >= 0 s", (double)par->output_interval);
   par->h = par->hcoef * par->dx;
-  if (par->wall_rows < 0) par->wall_rows = PetscMax(2, SPHWallRowsReached(par->hcoef));
   if (par->diag_interval <= 0) par->diag_interval = par->output_interval > 0 ? par->output_interval : (par->tfinal > 0 ? par->tfinal / 100.0 : 1.0);
   PetscFunctionReturn(0);
 }

@@ -89,7 +89,11 @@ typedef struct {
     RatesCtx *c = (RatesCtx *)ctx; \
     sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, &c->rate[i], &c->rate[j], VISC, DIFF, KGC); \
   } \
-  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { CellListForEachPair(cl, rc2, c, Pair##NAME); } \
+  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) \
+  { \
+    if (cl->listed) CellListForEachListedPair(cl, rc2, c, Pair##NAME); \
+    else CellListForEachPair(cl, rc2, c, Pair##NAME); \
+  } \
   static inline __attribute__((always_inline)) void OneSided##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2) \
   { \
     RatesCtx *c = (RatesCtx *)ctx; \
@@ -175,7 +179,11 @@ static inline __attribute__((always_inline)) void PairCorrection(void *ctx, Pets
   sph_iact_correction(c->h, &c->part[i], &c->part[j], dx, dy, r2, &c->M[3 * i], &c->M[3 * j], &c->G[i], &c->G[j]);
 }
 
-static void SumsCorrection(const CellList *cl, PetscReal rc2, CorrCtx *c) { CellListForEachPair(cl, rc2, c, PairCorrection); }
+static void SumsCorrection(const CellList *cl, PetscReal rc2, CorrCtx *c)
+{
+  if (cl->listed) CellListForEachListedPair(cl, rc2, c, PairCorrection);
+  else CellListForEachPair(cl, rc2, c, PairCorrection);
+}
 
 static inline __attribute__((always_inline)) void OneSidedCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
 {
@@ -219,6 +227,11 @@ static inline __attribute__((always_inline)) void PairCount(void *ctx, PetscInt 
 void SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within)
 {
   *candidates = *within = 0;
+  if (cl->listed) { /* the sums test the listed pairs */
+    *candidates = cl->pstart[cl->n];
+    CellListForEachListedPair(cl, 4.0 * h * h, within, PairCount);
+    return;
+  }
   CellListForEachPair(cl, PETSC_MAX_REAL, candidates, PairCount);
   CellListForEachPair(cl, 4.0 * h * h, within, PairCount);
 }
