@@ -110,8 +110,9 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
 }
 
 /* Rates of the current particles at time t: halo, cell list, sums of eq. 4, then the body force on the fluid.
-   reuse: the particles are those of the last evaluation, moved (the corrector's stage): with a pair list whose
-   skin still covers every move, its slots, ghosts and pairs serve again with the new values. */
+   While the particles are those of the last evaluation, moved (no migration or removal since: sim->rates_valid),
+   and no particle has moved half the pair list's skin since the list was built, the ghosts, slots and pairs of
+   that evaluation serve again with the new values. */
 static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
 {
   ParticleView P;
@@ -121,10 +122,11 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
   PetscCall(sim->scene.body_force(&sim->scene, &sim->par, t, f));
   PetscCall(SimGetParticles(sim, &P));
   reuse = reuse && sim->cl.listed && sim->rates_valid ? PETSC_TRUE : PETSC_FALSE;
-  if (reuse) { /* while no particle of any rank has moved half the skin, every pair within 2h is listed */
+  if (reuse) { /* while no particle of any rank has moved half the skin since the list, every pair within 2h is in it */
     PetscReal dmax = CellListMaxMove(&sim->cl, P.x);
     if (sim->size > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
-    if (2.0 * dmax >= sim->par.list_skin * sim->par.h) reuse = PETSC_FALSE;
+    if (2.0 * (sim->list_moved + dmax) >= sim->par.list_skin * sim->par.h) reuse = PETSC_FALSE;
+    else sim->list_moved += dmax; /* a bound on every particle's move since the list: the sum of the largest moves */
   }
   PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
   if (reuse) PetscCall(HaloRefresh(&sim->halo, &sim->dec, &P));
@@ -137,6 +139,7 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
   } else {
     PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
     if (sim->par.list_skin > 0 && !sim->par.reproducible) PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+    sim->list_moved = 0;
   }
   PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
@@ -397,7 +400,7 @@ PetscErrorCode SimStep(Sim *sim)
   PetscFunctionBeginUser;
   PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT, sim->fault.step);
   PetscCall(PhaseMigrate(sim));
-  PetscCall(Evaluate(sim, t, PETSC_FALSE));   /* rates at stage n */
+  PetscCall(Evaluate(sim, t, PETSC_TRUE));    /* rates at stage n */
   PetscCall(PhaseTimeStep(sim, &dt));
   PetscCall(PhasePredict(sim, dt));           /* eq. 8 */
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
