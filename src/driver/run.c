@@ -81,7 +81,6 @@ static PetscErrorCode Checkpoint(Sim *sim, Output *out, Probes *pr, PetscLogDoub
   while (sim->ckpt.interval > 0 && sim->t >= sim->run.next_ckpt - 1e-9 * PetscMax(1.0, sim->run.next_ckpt)) sim->run.next_ckpt += sim->ckpt.interval;
   PetscCall(SnapshotWriterGetGrids(out->snap, &grids));
   PetscCall(CheckpointWrite(sim, grids, path, len));
-  sim->cl.listed = PETSC_FALSE; /* the next step lists its pairs anew, as a run restarted from here does: bit for bit */
   sim->run.wall -= a - t0;
   PetscCall(PetscTime(&b));
   if (!sim->par.quiet) PetscCall(PetscPrintf(sim->comm, "checkpoint at step %" PetscInt_FMT ", t = %.6g s: %s (%.2f s)\n", sim->step, (double)sim->t, path, (double)(b - a)));

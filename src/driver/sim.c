@@ -110,9 +110,9 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
 }
 
 /* Rates of the current particles at time t: halo, cell list, sums of eq. 4, then the body force on the fluid.
-   While the particles are those of the last evaluation, moved (no migration or removal since: sim->rates_valid),
-   and no particle has moved half the pair list's skin since the list was built, the ghosts, slots and pairs of
-   that evaluation serve again with the new values. */
+   reuse: the particles are those of the last evaluation, moved (the corrector's stage): while no particle has moved
+   half the pair list's skin since the list was built, the ghosts, slots and pairs of that evaluation serve again
+   with the new values. */
 static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
 {
   ParticleView P;
@@ -400,7 +400,8 @@ PetscErrorCode SimStep(Sim *sim)
   PetscFunctionBeginUser;
   PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT, sim->fault.step);
   PetscCall(PhaseMigrate(sim));
-  PetscCall(Evaluate(sim, t, PETSC_TRUE));    /* rates at stage n */
+  PetscCall(Evaluate(sim, t, PETSC_FALSE));   /* rates at stage n; sorts and lists anew, so that the state between
+                                                 steps is all in the particles and a restart from any step is exact */
   PetscCall(PhaseTimeStep(sim, &dt));
   PetscCall(PhasePredict(sim, dt));           /* eq. 8 */
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
