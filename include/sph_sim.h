@@ -43,7 +43,6 @@ typedef struct Sim {
   PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
   PetscInt    nreused;            /* evaluations that reused the pair list, ghosts and slots of the one before */
-  PetscReal   list_moved;         /* bound on any particle's move since the pair list was built */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
   CheckpointOptions ckpt;         /* -checkpoint_*, -restart */

@@ -125,8 +125,7 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
   if (reuse) { /* while no particle of any rank has moved half the skin since the list, every pair within 2h is in it */
     PetscReal dmax = CellListMaxMove(&sim->cl, P.x);
     if (sim->size > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
-    if (2.0 * (sim->list_moved + dmax) >= sim->par.list_skin * sim->par.h) reuse = PETSC_FALSE;
-    else sim->list_moved += dmax; /* a bound on every particle's move since the list: the sum of the largest moves */
+    if (2.0 * dmax >= sim->par.list_skin * sim->par.h) reuse = PETSC_FALSE;
   }
   PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
   if (reuse) PetscCall(HaloRefresh(&sim->halo, &sim->dec, &P));
@@ -139,7 +138,6 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
   } else {
     PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
     if (sim->par.list_skin > 0 && !sim->par.reproducible) PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
-    sim->list_moved = 0;
   }
   PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));

@@ -89,6 +89,16 @@ static PetscErrorCode ReserveGhosts(Halo *halo, PetscInt n)
   PetscFunctionReturn(0);
 }
 
+/* Where each direction's sent and received entries start, from the counts of the last HaloExchange. */
+static void Offsets(const Halo *halo, PetscInt soff[10], PetscInt roff[10])
+{
+  soff[0] = roff[0] = 0;
+  for (int k = 0; k < 9; k++) {
+    soff[k + 1] = soff[k] + halo->nsend[k];
+    roff[k + 1] = roff[k] + halo->nrecv[k];
+  }
+}
+
 /* The packed records to the neighbours (by direction, as counted in nsend/nrecv) and the received ones unpacked
    into the ghost view; tags from base. */
 static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base)
@@ -98,11 +108,7 @@ static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base)
   int         nreq = 0;
 
   PetscFunctionBeginUser;
-  soff[0] = roff[0] = 0;
-  for (int k = 0; k < 9; k++) {
-    soff[k + 1] = soff[k] + halo->nsend[k];
-    roff[k + 1] = roff[k] + halo->nrecv[k];
-  }
+  Offsets(halo, soff, roff);
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
     PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nrecv[k] * halo->recsize), MPI_BYTE, dec->nb[k], base + 8 - k, halo->comm, &req[nreq++]));
@@ -204,11 +210,7 @@ PetscErrorCode HaloUpdateSlots(Halo *halo, const Decomp *dec, const CellList *cl
   int         nreq = 0;
 
   PetscFunctionBeginUser;
-  soff[0] = roff[0] = 0;
-  for (int k = 0; k < 9; k++) {
-    soff[k + 1] = soff[k] + halo->nsend[k];
-    roff[k + 1] = roff[k] + halo->nrecv[k];
-  }
+  Offsets(halo, soff, roff);
   if (nc * soff[9] > halo->cap_vals) {
     PetscCall(PetscFree(halo->svals));
     halo->cap_vals = nc * soff[9] + nc * soff[9] / 4 + 64;
