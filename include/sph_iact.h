@@ -60,9 +60,10 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   const PetscReal muij = c->h * vr / (r2 + c->eta2);
   PetscReal       P = pi->pr + pj->pr;
 
-  if (visc && vr < 0) {
-    const int b = pi->kind != SPH_KIND_FLUID || pj->kind != SPH_KIND_FLUID;
-    P += (-c->alpha_c0[b] * muij + c->beta[b] * muij * muij) * 2.0 / (rhoi + rhoj);
+  if (visc) { /* computed for every pair and kept for approaching ones: a select rather than a 50/50 branch */
+    const int       b  = pi->kind != SPH_KIND_FLUID || pj->kind != SPH_KIND_FLUID;
+    const PetscReal Pv = P + (-c->alpha_c0[b] * muij + c->beta[b] * muij * muij) * 2.0 / (rhoi + rhoj);
+    P                  = sph_select(vr < 0, Pv, P);
   }
   ri->drho += mj * vg;
   rj->drho += mi * vg;

@@ -3,6 +3,8 @@
 #ifndef SPHWAVE_KERNEL_H
 #define SPHWAVE_KERNEL_H
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 static inline double sph_kernel_sigma(double h) { return 10.0 / (7.0 * M_PI * h * h); }
 
@@ -45,12 +47,25 @@ static inline void sph_kernel_f_consts(double h, double kf[4])
   kf[3] = h * h;
 }
 
+/* c ? a : b without a branch (the compiler turns a plain ?: of two computed values back into one): for choices
+   the branch predictor cannot learn, such as which piece of the kernel a pair falls in. */
+static inline double sph_select(int c, double a, double b)
+{
+  uint64_t ua, ub;
+  const uint64_t m = (uint64_t)0 - (uint64_t)(c != 0);
+  double         r;
+  memcpy(&ua, &a, sizeof ua);
+  memcpy(&ub, &b, sizeof ub);
+  ua = (ua & m) | (ub & ~m);
+  memcpy(&r, &ua, sizeof r);
+  return r;
+}
+
 static inline double sph_kernel_f_r2(double r2, const double kf[4])
 {
-  const double r = sqrt(r2), q = r * kf[2];
-  if (r2 < kf[3]) return kf[0] * (-3.0 + 2.25 * q);
-  if (q < 2.0) { const double t = 2.0 - q; return kf[1] * t * t / r; }
-  return 0.0;
+  const double r = sqrt(r2), q = r * kf[2], t = 2.0 - q;
+  const double inner = kf[0] * (-3.0 + 2.25 * q), outer = kf[1] * t * t / r;
+  return sph_select(r2 < kf[3], inner, sph_select(q < 2.0, outer, 0.0));
 }
 /* The share of the kernel's weight in a wall of `rows` rows that a particle on the first fluid row sees, of what
    a wall as deep as the support would give: walls continue the lattice (spacing dx, h = hcoef dx), the first wall

@@ -88,6 +88,8 @@ typedef struct {
   /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once */
   PetscBool  listed;
   PetscInt  *pstart, *pj, pcap, pscap;
+  PetscReal *xl;                  /* each owned particle's position when the pairs were listed */
+  PetscInt   xlcap;
 } CellList;
 
 /* Cells of the rank's box widened by radius (the halo's) on every side, as narrow as support (2h) allows: finer
@@ -101,7 +103,7 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
    than sqrt(rl2), by slot; rl2 beyond the support by a skin, so the list serves while no particle has moved half
    the skin. The cells must be at least sqrt(rl2) wide. */
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2);
-/* The largest move of an owned particle (x interleaved, as for CellListBuild) since its slot's position. */
+/* The largest move of an owned particle (x interleaved, as for CellListBuild) since its pairs were listed. */
 PetscReal      CellListMaxMove(const CellList *cl, const PetscReal *x);
 /* New positions of the same owned particles and ghosts into their slots. The cells are then stale, but every pair
    within the support is still in neighbouring cells while no particle has moved half the cells' extra width. */
@@ -127,19 +129,22 @@ PetscErrorCode ParticleInvariantsCompute(DM sw, ParticleInvariants *inv);
 
 typedef struct {
   ParticleInvariants inv;         /* conserved through every migration */
-  PetscReal  dist;                /* migrate once a particle may have moved this far since the last migration */
+  PetscReal  dist;                /* migrate once a particle may be this far beyond a face its rank shares */
   PetscReal  cfl, h, c0;          /* the coming step is at most cfl h / c0 long */
-  PetscReal *xref;                /* positions at the last migration */
-  PetscInt   cap, count;
+  PetscInt   count;               /* migrations that moved particles to other ranks */
   PetscBool  force;               /* migrate at the next test whatever the drift (particles were removed) */
 } Migrator;
 
-/* Records the invariants and reference positions of the swarm as laid. */
+/* Records the invariants of the swarm as laid. */
 PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h, PetscReal c0, Migrator *mg);
 PetscErrorCode MigratorDestroy(Migrator *mg);
-/* Migrates if some particle may pass dist during the coming step (vmax: the fastest speed of the last step on this
-   rank); errors naming the step and time if a position is not finite or the particle set changed. */
-PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *migrated);
+/* Migrates if some particle may be more than dist beyond a face its rank shares with another after the coming step
+   (vmax: the fastest speed of the last step on this rank); errors naming the step and time if a position is not finite or the particle set changed. *moved: some
+   particle changed rank (only then does the local order change). */
+PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *moved);
+/* Whether MigrateIfNeeded with the same arguments would move a particle to another rank (collective; it changes
+   nothing but the swarm's rank field). */
+PetscErrorCode MigrateWouldMove(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *moves);
 /* Removes the n owned particles at the ascending local indices idx from the swarm (collective: every rank calls
    it, n may be 0), takes them out of the conserved invariants and forces a migration at the next test. *removed:
    how many went, over all ranks. */

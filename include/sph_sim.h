@@ -43,6 +43,7 @@ typedef struct Sim {
   PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
   PetscInt    nreused;            /* evaluations that reused the pair list, ghosts and slots of the one before */
+  PetscInt    list_age;           /* steps that began on the pair list since it was listed */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
   CheckpointOptions ckpt;         /* -checkpoint_*, -restart */
@@ -65,6 +66,9 @@ PetscErrorCode SimDestroy(Sim **sim);
    and the cell grid): on failure sim->fault says why and where, and a further SimStep is an error. Fluid that
    left an open tank over its walls is removed and counted in sim->nremoved. */
 PetscErrorCode SimStep(Sim *sim);
+/* Whether the next step will begin on the current pair list (collective). A checkpoint is written only between
+   steps where it will not: a run restarted there lists anew, as the run never stopped does, bit for bit. */
+PetscErrorCode SimListServesNextStep(Sim *sim, PetscBool *serves);
 /* -dry_run: prints the plan (particles per rank, the time step and steps, the wall time from 5 timed steps, the
    memory after set-up, the output volume) and leaves the simulation stepped: destroy it afterwards. */
 PetscErrorCode SimPlan(Sim *sim);

@@ -302,14 +302,19 @@ START_TEST(migration_conserves_particles)
   ck_assert(SimCreate(PETSC_COMM_WORLD, &sim) == 0);
   N0 = sim->mig.inv.nfluid + sim->mig.inv.nbound;
   const PetscReal mass0 = sim->mig.inv.mass;
-  for (int k = 0; k < 200; k++) ck_assert(SimStep(sim) == 0); /* SimStep itself errors if a migration changes the invariants */
-  ck_assert_msg(AllTrue(sim->mig.count >= 5), "only %" PetscInt_FMT " migrations in 200 steps: the test did not exercise migration", sim->mig.count);
+  for (int k = 0; k < 600; k++) ck_assert(SimStep(sim) == 0); /* SimStep itself errors if a migration changes the invariants */
+  { /* one rank never reorders its particles; several hand over the ones that pass the thin skin beyond a cut */
+    PetscMPIInt size;
+    MPI_Comm_size(PETSC_COMM_WORLD, &size);
+    if (size == 1) ck_assert_msg(sim->mig.count == 0, "%" PetscInt_FMT " migrations at 1 rank, where no particle can change rank", sim->mig.count);
+    else ck_assert_msg(AllTrue(sim->mig.count >= 5), "only %" PetscInt_FMT " migrations in 600 steps: the test did not exercise migration", sim->mig.count);
+  }
   GatherById(sim, &s);
   if (!rank) {
     for (PetscInt k = 0; k < N0; k++) if (s[3 * k] != (PetscReal)k) nbad++;
     free(s);
   }
-  ck_assert_msg(AllTrue(nbad == 0), "%" PetscInt_FMT " global ids missing or duplicated after 200 steps", nbad);
+  ck_assert_msg(AllTrue(nbad == 0), "%" PetscInt_FMT " global ids missing or duplicated after 600 steps", nbad);
   { /* recount from the particles themselves */
     ParticleView P;
     PetscReal    lm[2] = {0, 0}, gm[2];

@@ -126,6 +126,11 @@ PetscErrorCode SimRun(Sim *sim)
     measured = PETSC_FALSE;
     if (done) break;
     PetscCall(CheckpointDue(sim, &write, &sig));
+    if (write) { /* only where the next step lists its pairs anew, as a run restarted here does; else a step later */
+      PetscBool serves;
+      PetscCall(SimListServesNextStep(sim, &serves));
+      if (serves) write = PETSC_FALSE;
+    }
     if (write) {
       char path[PETSC_MAX_PATH_LEN];
       PetscCall(Checkpoint(sim, &out, &pr, t0, path, sizeof(path)));

@@ -109,24 +109,53 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
   PetscFunctionReturn(0);
 }
 
+/* Whether the ghosts, slots and pairs of the last evaluation serve the current particles: they are the same
+   particles, moved (no migration or removal since: sim->rates_valid), no particle of any rank has moved half the
+   list's skin since it was listed (so every pair within 2h is in it), and a step's first evaluation finds the
+   list younger than -sph_list_steps. The same on every rank. */
+static PetscErrorCode ListServes(Sim *sim, const PetscReal *x, PetscBool first, PetscBool *serves)
+{
+  PetscReal dmax;
+
+  PetscFunctionBeginUser;
+  *serves = sim->cl.listed && sim->rates_valid && (!first || sim->list_age < sim->par.list_steps) ? PETSC_TRUE : PETSC_FALSE;
+  if (!*serves) PetscFunctionReturn(0);
+  dmax = CellListMaxMove(&sim->cl, x);
+  if (sim->size > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
+  if (2.0 * dmax >= sim->par.list_skin * sim->par.h) *serves = PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimListServesNextStep(Sim *sim, PetscBool *serves)
+{
+  ParticleView P;
+
+  PetscFunctionBeginUser;
+  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(ListServes(sim, P.x, PETSC_TRUE, serves));
+  PetscCall(SimRestoreParticles(sim, &P));
+  if (*serves) { /* unless the step's migration moves a particle to another rank */
+    PetscBool moves;
+    PetscCall(MigrateWouldMove(&sim->mig, sim->sw, &sim->dec, sim->vmax_prev, sim->step, sim->t, &moves));
+    if (moves) *serves = PETSC_FALSE;
+  }
+  PetscFunctionReturn(0);
+}
+
 /* Rates of the current particles at time t: halo, cell list, sums of eq. 4, then the body force on the fluid.
-   reuse: the particles are those of the last evaluation, moved (the corrector's stage): while no particle has moved
-   half the pair list's skin since the list was built, the ghosts, slots and pairs of that evaluation serve again
-   with the new values. */
-static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool reuse)
+   first: the step's first evaluation (which counts the list's age). While the list serves (ListServes), its ghosts,
+   slots and pairs serve again with the new values. */
+static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
 {
   ParticleView P;
   PetscReal    f[2];
+  PetscBool    reuse;
 
   PetscFunctionBeginUser;
   PetscCall(sim->scene.body_force(&sim->scene, &sim->par, t, f));
   PetscCall(SimGetParticles(sim, &P));
-  reuse = reuse && sim->cl.listed && sim->rates_valid ? PETSC_TRUE : PETSC_FALSE;
-  if (reuse) { /* while no particle of any rank has moved half the skin since the list, every pair within 2h is in it */
-    PetscReal dmax = CellListMaxMove(&sim->cl, P.x);
-    if (sim->size > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
-    if (2.0 * dmax >= sim->par.list_skin * sim->par.h) reuse = PETSC_FALSE;
-  }
+  PetscCall(ListServes(sim, P.x, first, &reuse));
+  if (first) sim->list_age = reuse ? sim->list_age + 1 : 0;
   PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
   if (reuse) PetscCall(HaloRefresh(&sim->halo, &sim->dec, &P));
   else PetscCall(HaloExchange(&sim->halo, &sim->dec, &P));
@@ -398,12 +427,11 @@ PetscErrorCode SimStep(Sim *sim)
   PetscFunctionBeginUser;
   PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT, sim->fault.step);
   PetscCall(PhaseMigrate(sim));
-  PetscCall(Evaluate(sim, t, PETSC_FALSE));   /* rates at stage n; sorts and lists anew, so that the state between
-                                                 steps is all in the particles and a restart from any step is exact */
+  PetscCall(Evaluate(sim, t, PETSC_TRUE));    /* rates at stage n */
   PetscCall(PhaseTimeStep(sim, &dt));
   PetscCall(PhasePredict(sim, dt));           /* eq. 8 */
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
-  PetscCall(Evaluate(sim, t + 0.5 * dt, PETSC_TRUE)); /* rates at stage n+1/2 */
+  PetscCall(Evaluate(sim, t + 0.5 * dt, PETSC_FALSE)); /* rates at stage n+1/2 */
   PetscCall(PhaseCorrect(sim, dt));           /* eq. 9 */
   PetscCall(PhaseFinish(sim, dt, t + dt, &worst, &cause)); /* eq. 10 */
   PetscCall(PhaseCheck(sim, worst, cause, t + dt));
@@ -421,7 +449,7 @@ PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2])
   PetscReal       loc[2 * SPH_MAX_BODIES];
 
   PetscFunctionBeginUser;
-  if (!sim->rates_valid) PetscCall(Evaluate(sim, sim->t, PETSC_FALSE)); /* at t = 0, before the first step */
+  if (!sim->rates_valid) PetscCall(Evaluate(sim, sim->t, PETSC_TRUE)); /* at t = 0, before the first step */
   rate = sim->slots.rate;
   PetscCall(PetscArrayzero(loc, 2 * SPH_MAX_BODIES));
   PetscCall(SimGetParticles(sim, &P));

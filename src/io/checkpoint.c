@@ -346,7 +346,6 @@ PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_
     PetscCall(WriteRows(g, dxpl, fl->name, ft, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, ParticleFieldArray(&P, fl)));
   }
   /* the positions at the last migration decide when the next one comes */
-  PetscCall(WriteRows(g, dxpl, "xref", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 2, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, sim->mig.xref));
   H5CHK(H5Gclose(g));
   PetscCall(SimRestoreParticles(sim, &P));
   H5CHK(H5Pclose(dxpl));
@@ -483,10 +482,8 @@ PetscErrorCode CheckpointRead(Sim *sim, const char *file)
     PetscCall(ReadRows(sim->comm, file, g, dxpl, fl->name, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)off, (hsize_t)n, ParticleFieldArray(&P, fl), NULL));
   }
   PetscCall(SimRestoreParticles(sim, &P));
-  PetscCall(MigratorDestroy(&sim->mig)); /* the reference positions: the checkpoint's, or these */
+  PetscCall(MigratorDestroy(&sim->mig)); /* the invariants of the checkpoint's particles */
   PetscCall(MigratorCreate(sim->sw, sim->mig.dist, sim->mig.cfl, sim->mig.h, sim->mig.c0, &sim->mig));
-  if (same) PetscCall(ReadRows(sim->comm, file, g, dxpl, "xref", H5T_NATIVE_DOUBLE, 2, (hsize_t)off, (hsize_t)n, sim->mig.xref, NULL));
-  else PetscCall(ReadRows(sim->comm, file, g, dxpl, "xref", H5T_NATIVE_DOUBLE, 2, 0, 0, NULL, NULL));
   H5CHK(H5Gclose(g));
   H5CHK(H5Pclose(dxpl));
   H5CHK(H5Fclose(f));

@@ -27,6 +27,7 @@ PetscErrorCode CellListDestroy(CellList *cl)
   PetscCall(PetscFree5(cl->start, cl->nown, cl->cursor, cl->fend, cl->bcursor));
   PetscCall(PetscFree(cl->pstart));
   PetscCall(PetscFree(cl->pj));
+  PetscCall(PetscFree(cl->xl));
   PetscFunctionReturn(0);
 }
 
@@ -140,6 +141,15 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
   }
   cl->pstart[cl->n] = np;
   cl->listed        = PETSC_TRUE;
+  if (cl->xlcap < cl->nowned) { /* the moves that decide whether the list still serves count from here */
+    PetscCall(PetscFree(cl->xl));
+    cl->xlcap = ParticleCapacity(cl->xlcap, cl->nowned);
+    PetscCall(PetscMalloc1(2 * cl->xlcap, &cl->xl));
+  }
+  for (PetscInt q = 0; q < cl->nowned; q++) {
+    cl->xl[2 * q]     = cl->x[cl->slot[q]];
+    cl->xl[2 * q + 1] = cl->y[cl->slot[q]];
+  }
   PetscFunctionReturn(0);
 }
 
@@ -147,8 +157,7 @@ PetscReal CellListMaxMove(const CellList *cl, const PetscReal *x)
 {
   PetscReal d2 = 0;
   for (PetscInt q = 0; q < cl->nowned; q++) {
-    const PetscInt  s  = cl->slot[q];
-    const PetscReal ex = x[2 * q] - cl->x[s], ey = x[2 * q + 1] - cl->y[s];
+    const PetscReal ex = x[2 * q] - cl->xl[2 * q], ey = x[2 * q + 1] - cl->xl[2 * q + 1];
     d2                 = PetscMax(d2, ex * ex + ey * ey);
   }
   return PetscSqrtReal(d2);

@@ -36,25 +36,6 @@ PetscErrorCode ParticleInvariantsCompute(DM sw, ParticleInvariants *inv)
   PetscFunctionReturn(0);
 }
 
-/* Keeps the positions of this migration, the reference of the next skin test. */
-static PetscErrorCode StoreReference(Migrator *mg, DM sw)
-{
-  PetscInt   n;
-  PetscReal *x;
-
-  PetscFunctionBeginUser;
-  PetscCall(DMSwarmGetLocalSize(sw, &n));
-  if (n > mg->cap) {
-    PetscCall(PetscFree(mg->xref));
-    mg->cap = ParticleCapacity(mg->cap, n);
-    PetscCall(PetscMalloc1(2 * mg->cap, &mg->xref));
-  }
-  PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
-  PetscCall(PetscArraycpy(mg->xref, x, 2 * n));
-  PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h, PetscReal c0, Migrator *mg)
 {
   PetscFunctionBeginUser;
@@ -64,7 +45,6 @@ PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h,
   mg->h    = h;
   mg->c0   = c0;
   PetscCall(ParticleInvariantsCompute(sw, &mg->inv));
-  PetscCall(StoreReference(mg, sw));
   PetscFunctionReturn(0);
 }
 
@@ -84,64 +64,120 @@ PetscErrorCode MigratorRemove(Migrator *mg, DM sw, PetscInt n, const PetscInt *i
   mg->inv.idsq = (PetscInt64)((uint64_t)mg->inv.idsq - (uint64_t)gone.idsq);
   mg->inv.mass -= gone.mass;
   *removed = gone.nfluid + gone.nbound;
-  if (*removed) mg->force = PETSC_TRUE; /* the reference positions no longer match the indices */
+  if (*removed) mg->force = PETSC_TRUE; /* the owners are checked at the next test */
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode MigratorDestroy(Migrator *mg)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree(mg->xref));
+  (void)mg;
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Migrate(Migrator *mg, DM sw, const Decomp *dec, PetscInt step)
+/* Each particle's owner into DMSwarm_rank; *nmove: the particles of all ranks whose owner is another rank. */
+static PetscErrorCode Owners(DM sw, const Decomp *dec, PetscInt *nmove)
 {
-  PetscInt           n, *rk;
-  PetscReal         *x;
+  PetscInt    n, loc = 0;
+  PetscMPIInt rank;
+  PetscInt   *rk;
+  PetscReal  *x;
+  MPI_Comm    comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(DMSwarmGetLocalSize(sw, &n));
+  PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
+  PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  for (PetscInt p = 0; p < n; p++) {
+    rk[p] = DecompOwner(dec, x[2 * p], x[2 * p + 1]);
+    loc += rk[p] != rank;
+  }
+  PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
+  PetscCallMPI(MPI_Allreduce(&loc, nmove, 1, MPIU_INT, MPI_SUM, comm));
+  PetscFunctionReturn(0);
+}
+
+/* *moved: some particle changed rank, so the local order changed. When none has to, the swarm is left as it is
+   (one rank never reorders). */
+static PetscErrorCode Migrate(Migrator *mg, DM sw, const Decomp *dec, PetscInt step, PetscBool *moved)
+{
+  PetscInt           nmove;
   ParticleInvariants now;
   const ParticleInvariants *was = &mg->inv;
   MPI_Comm           comm;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
-  PetscCall(DMSwarmGetLocalSize(sw, &n));
-  PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
-  PetscCall(DMSwarmGetField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
-  for (PetscInt p = 0; p < n; p++) rk[p] = DecompOwner(dec, x[2 * p], x[2 * p + 1]);
-  PetscCall(DMSwarmRestoreField(sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
-  PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
-  PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
-  mg->count++;
-  PetscCall(ParticleInvariantsCompute(sw, &now));
-  PetscCheck(now.nfluid == was->nfluid && now.nbound == was->nbound && now.idsum == was->idsum && now.idsq == was->idsq && PetscAbsReal(now.mass - was->mass) <= 1e-12 * was->mass, comm, PETSC_ERR_PLIB,
-             "Migration lost or duplicated particles at step %" PetscInt_FMT ": fluid %" PetscInt_FMT " -> %" PetscInt_FMT ", boundary %" PetscInt_FMT " -> %" PetscInt_FMT ", mass %.17g -> %.17g", step, was->nfluid, now.nfluid, was->nbound, now.nbound, (double)was->mass, (double)now.mass);
-  PetscCall(StoreReference(mg, sw));
+  PetscCall(Owners(sw, dec, &nmove));
+  *moved = nmove > 0 ? PETSC_TRUE : PETSC_FALSE;
+  if (*moved) {
+    mg->count++;
+    PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
+    PetscCall(ParticleInvariantsCompute(sw, &now));
+    PetscCheck(now.nfluid == was->nfluid && now.nbound == was->nbound && now.idsum == was->idsum && now.idsq == was->idsq && PetscAbsReal(now.mass - was->mass) <= 1e-12 * was->mass, comm, PETSC_ERR_PLIB,
+               "Migration lost or duplicated particles at step %" PetscInt_FMT ": fluid %" PetscInt_FMT " -> %" PetscInt_FMT ", boundary %" PetscInt_FMT " -> %" PetscInt_FMT ", mass %.17g -> %.17g", step, was->nfluid, now.nfluid, was->nbound, now.nbound, (double)was->mass, (double)now.mass);
+  }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *migrated)
+/* Whether some particle may pass dist beyond a face its rank shares with another during the coming step
+   (collective). The ghost radius and the cell grid reach dist beyond those faces, so only a particle that far out
+   needs another owner; the domain's outer faces have none. */
+static PetscErrorCode Due(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *due)
 {
-  PetscInt   n;
-  PetscReal *x, loc[2] = {0, 0}, glob[2];
-  MPI_Comm   comm;
+  PetscInt         n;
+  PetscReal       *x, loc[2] = {0, 0}, glob[2], sum = 0;
+  const PetscReal *b = dec->box[4];
+  const PetscBool  l = dec->nb[3] >= 0, r = dec->nb[5] >= 0, d = dec->nb[1] >= 0, u = dec->nb[7] >= 0;
+  MPI_Comm         comm;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
   PetscCall(DMSwarmGetLocalSize(sw, &n));
   PetscCall(DMSwarmGetField(sw, "x", NULL, NULL, (void **)&x));
   for (PetscInt p = 0; p < n; p++) {
-    const PetscReal dx = x[2 * p] - mg->xref[2 * p], dy = x[2 * p + 1] - mg->xref[2 * p + 1], d2 = dx * dx + dy * dy;
-    if (!(d2 <= loc[0])) loc[0] = d2; /* NaN propagates as "migrate" */
+    const PetscReal px = x[2 * p], py = x[2 * p + 1];
+    PetscReal       e = 0;
+    if (l && b[0] - px > e) e = b[0] - px;
+    if (r && px - b[1] > e) e = px - b[1];
+    if (d && b[2] - py > e) e = b[2] - py;
+    if (u && py - b[3] > e) e = py - b[3];
+    if (e > loc[0]) loc[0] = e;
+    sum += px + py; /* NaN or Inf anywhere shows here */
   }
   PetscCall(DMSwarmRestoreField(sw, "x", NULL, NULL, (void **)&x));
-  loc[0] = PetscSqrtReal(loc[0]);
+  if (PetscIsInfOrNanReal(sum)) loc[0] = sum;
   loc[1] = vmax;
   PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, comm));
   PetscCheck(!PetscIsInfOrNanReal(glob[0]), comm, PETSC_ERR_FP, "Particle position is NaN or Inf at step %" PetscInt_FMT ", t = %g s: the run has blown up (try a smaller -sph_cfl)", step, (double)t);
   /* the coming step moves a particle by at most about vmax * dt, with dt <= cfl h / c0 */
-  *migrated = mg->force || glob[0] + 2.0 * glob[1] * mg->cfl * mg->h / mg->c0 > mg->dist ? PETSC_TRUE : PETSC_FALSE;
+  *due = mg->force || glob[0] + 2.0 * glob[1] * mg->cfl * mg->h / mg->c0 > mg->dist ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *moved)
+{
+  PetscBool due;
+
+  PetscFunctionBeginUser;
+  *moved = PETSC_FALSE;
+  PetscCall(Due(mg, sw, dec, vmax, step, t, &due));
   mg->force = PETSC_FALSE;
-  if (*migrated) PetscCall(Migrate(mg, sw, dec, step));
+  if (due) PetscCall(Migrate(mg, sw, dec, step, moved));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MigrateWouldMove(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *moves)
+{
+  PetscBool due;
+  PetscInt  nmove = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(Due(mg, sw, dec, vmax, step, t, &due));
+  if (due) PetscCall(Owners(sw, dec, &nmove)); /* the owners Migrate would set again */
+  *moves = nmove > 0 ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionReturn(0);
 }

@@ -8,7 +8,8 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_hcoef", hcoef, SPH_PARAM_REAL, "Smoothing length h = hcoef * dx (1)"),
   ENTRY(NULL, h, SPH_PARAM_REAL, "smoothing length (m)"),
   ENTRY("-sph_skin", skin, SPH_PARAM_REAL, "Cell skin as a fraction of 2h: migration only after a particle moved skin*h (1)"),
-  ENTRY("-sph_list_skin", list_skin, SPH_PARAM_REAL, "Pair list: the pairs closer than 2h + list_skin h are listed at the step's first evaluation and both evaluations run over it, the second with the same ghosts and cells (while no particle has moved list_skin h / 2); 0: no list, each evaluation sorts anew and tests the cells' candidates (1)"),
+  ENTRY("-sph_list_skin", list_skin, SPH_PARAM_REAL, "Pair list: the pairs closer than 2h + list_skin h are listed and the evaluations run over it, with the same ghosts and cells, while no particle has moved list_skin h / 2 and no migration came between; 0: no list, each evaluation sorts anew and tests the cells' candidates (1)"),
+  ENTRY("-sph_list_steps", list_steps, SPH_PARAM_INT, "Steps a pair list serves at most before it is listed anew; a checkpoint (and a signal's stop) waits for the step that lists anew, at most this many steps (1)"),
   ENTRY("-sph_rho0", rho0, SPH_PARAM_REAL, "Reference density rho0 (kg/m^3)"),
   ENTRY("-sph_gamma", gamma, SPH_PARAM_REAL, "Tait exponent gamma (1)"),
   ENTRY("-sph_bcoef", bcoef, SPH_PARAM_REAL, "Tait coefficient: B = bcoef rho0 g H / gamma (1)"),
@@ -46,6 +47,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->hcoef           = 1.3;
   par->skin            = 0.2;
   par->list_skin       = 0.1;
+  par->list_steps      = 20;
   par->rho0            = 1000.0;
   par->gamma           = 7.0;
   par->bcoef           = 200.0;
@@ -89,6 +91,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   }
   PetscCheck(par->dx > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_dx %g must be > 0 (particle spacing in m)", (double)par->dx);
   PetscCheck(par->hcoef >= 0.8 && par->hcoef <= 3.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_hcoef %g must be in [0.8, 3] (the seed: 1.2-1.3)", (double)par->hcoef);
+  PetscCheck(par->list_steps >= 1 && par->list_steps <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_list_steps %" PetscInt_FMT " must be in [1, 1000]", par->list_steps);
   PetscCheck(par->list_skin >= 0.0 && par->list_skin <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_list_skin %g must be in [0, 1]", (double)par->list_skin);
   PetscCheck(par->skin >= 0.0 && par->skin <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_skin %g must be in [0, 2]", (double)par->skin);
   PetscCheck(par->rho0 > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rho0 %g must be > 0 kg/m^3", (double)par->rho0);
