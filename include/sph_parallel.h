@@ -9,7 +9,7 @@
 /* The cell grid: cells at least 2h + skin wide, so all neighbours of a particle that drifted at most skin/2 out of
    its rank's box are in the one-cell ring around that box. */
 typedef struct {
-  DM          da;
+  MPI_Comm    comm;               /* the DMDA that decided the cuts is gone once read (DecompCreate, DecompRecut) */
   PetscInt    M, N;               /* global cells */
   PetscReal   lo[2], w[2];        /* origin and cell width, m */
   PetscInt    xs, ys, xm, ym;     /* owned cells */

@@ -1,4 +1,5 @@
-/* Decomposition: a DMDA is only the logical cell grid; it decides which rank owns which block of cells. */
+/* Decomposition: a DMDA is only the logical cell grid; it decides which rank owns which block of cells, and goes
+   once read. */
 #include "sph_parallel.h"
 
 /* Splits n cells into p consecutive ranges of nearly equal weight, each at least one cell: counts[] gets the sizes. */
@@ -28,8 +29,8 @@ PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], Pets
   PetscFunctionReturn(0);
 }
 
-/* A new DMDA with the rank grid kept and cuts where the work per cell column (wx) and row (wy) balances. */
-static PetscErrorCode Cut(MPI_Comm comm, Decomp *dec, const PetscReal *wx, const PetscReal *wy)
+/* A DMDA with the rank grid kept and cuts where the work per cell column (wx) and row (wy) balances. */
+static PetscErrorCode Cut(Decomp *dec, const PetscReal *wx, const PetscReal *wy, DM *da)
 {
   PetscInt *lxw, *lyw;
 
@@ -37,26 +38,26 @@ static PetscErrorCode Cut(MPI_Comm comm, Decomp *dec, const PetscReal *wx, const
   PetscCall(PetscMalloc2(dec->pm, &lxw, dec->pn, &lyw));
   BalanceRanges(wx, dec->M, dec->pm, lxw);
   BalanceRanges(wy, dec->N, dec->pn, lyw);
-  PetscCall(DMDestroy(&dec->da));
-  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm, dec->pn, 1, 1, lxw, lyw, &dec->da));
-  PetscCall(DMSetUp(dec->da));
+  PetscCall(DMDACreate2d(dec->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm, dec->pn, 1, 1, lxw, lyw, da));
+  PetscCall(DMSetUp(*da));
   PetscCall(PetscFree2(lxw, lyw));
   PetscFunctionReturn(0);
 }
 
 /* Everything the rest of the code reads, from the DMDA: owned cells, rank grid, ownership starts, neighbours and
-   their boxes. */
-static PetscErrorCode Finish(MPI_Comm comm, Decomp *dec)
+   their boxes. The DMDA then goes: its scatters and local-to-global map cost about 85 bytes per cell (38 MB over
+   the 1 M-particle dam break's tank), and nothing reads it afterwards. */
+static PetscErrorCode Finish(Decomp *dec, DM *da)
 {
   const PetscInt    *lx, *ly;
   const PetscMPIInt *nb;
   PetscMPIInt        rank;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(DMDAGetCorners(dec->da, &dec->xs, &dec->ys, NULL, &dec->xm, &dec->ym, NULL));
-  PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-  PetscCall(DMDAGetOwnershipRanges(dec->da, &lx, &ly, NULL));
+  PetscCallMPI(MPI_Comm_rank(dec->comm, &rank));
+  PetscCall(DMDAGetCorners(*da, &dec->xs, &dec->ys, NULL, &dec->xm, &dec->ym, NULL));
+  PetscCall(DMDAGetInfo(*da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(*da, &lx, &ly, NULL));
   PetscCall(PetscFree2(dec->cx, dec->cy));
   PetscCall(PetscMalloc2(dec->pm + 1, &dec->cx, dec->pn + 1, &dec->cy));
   dec->cx[0] = dec->cy[0] = 0;
@@ -64,7 +65,7 @@ static PetscErrorCode Finish(MPI_Comm comm, Decomp *dec)
   for (PetscInt j = 0; j < dec->pn; j++) dec->cy[j + 1] = dec->cy[j] + ly[j];
   dec->pi = rank % dec->pm; /* DMDA ranks are x-fastest */
   dec->pj = rank / dec->pm;
-  PetscCall(DMDAGetNeighbors(dec->da, &nb));
+  PetscCall(DMDAGetNeighbors(*da, &nb));
   for (int k = 0; k < 9; k++) {
     const PetscInt ox = k % 3 - 1, oy = k / 3 - 1, qi = dec->pi + ox, qj = dec->pj + oy;
     dec->nb[k] = nb[k];
@@ -74,13 +75,17 @@ static PetscErrorCode Finish(MPI_Comm comm, Decomp *dec)
     dec->box[k][2] = dec->lo[1] + dec->w[1] * dec->cy[qj];
     dec->box[k][3] = dec->lo[1] + dec->w[1] * dec->cy[qj + 1];
   }
+  PetscCall(DMDestroy(da));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec)
 {
+  DM da;
+
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(dec, sizeof(*dec)));
+  dec->comm = comm;
   for (int d = 0; d < 2; d++) PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d, (double)lo[d], (double)hi[d]);
   PetscCall(DecompGridSize(lo, hi, minwidth, &dec->M, &dec->N));
   PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)minwidth);
@@ -88,27 +93,24 @@ PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscRea
   dec->w[0] = (hi[0] - lo[0]) / dec->M;
   dec->w[1] = (hi[1] - lo[1]) / dec->N;
   /* stencil width 1 and a box stencil give the 8 neighbour ranks; DMDA needs at least one cell per rank */
-  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &dec->da));
-  PetscCall(DMSetUp(dec->da));
-  PetscCall(DMDAGetInfo(dec->da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-  if (wx && wy) PetscCall(Cut(comm, dec, wx, wy)); /* PETSc's rank grid, cut where the work balances */
-  PetscCall(Finish(comm, dec));
+  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &da));
+  PetscCall(DMSetUp(da));
+  PetscCall(DMDAGetInfo(da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  if (wx && wy) { /* PETSc's rank grid, cut where the work balances */
+    PetscCall(DMDestroy(&da));
+    PetscCall(Cut(dec, wx, wy, &da));
+  }
+  PetscCall(Finish(dec, &da));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode DecompRecut(Decomp *dec, const PetscReal *wx, const PetscReal *wy)
 {
-  MPI_Comm comm;
+  DM da;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscObjectGetComm((PetscObject)dec->da, &comm));
-  PetscCall(PetscObjectReference((PetscObject)dec->da)); /* keeps comm alive while the old DMDA goes */
-  {
-    DM old = dec->da;
-    PetscCall(Cut(comm, dec, wx, wy));
-    PetscCall(Finish(comm, dec));
-    PetscCall(DMDestroy(&old));
-  }
+  PetscCall(Cut(dec, wx, wy, &da));
+  PetscCall(Finish(dec, &da));
   PetscFunctionReturn(0);
 }
 
@@ -116,7 +118,6 @@ PetscErrorCode DecompDestroy(Decomp *dec)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscFree2(dec->cx, dec->cy));
-  PetscCall(DMDestroy(&dec->da));
   PetscFunctionReturn(0);
 }
 
