@@ -3,6 +3,7 @@
    from the particle table. */
 #ifndef SPHWAVE_PARALLEL_H
 #define SPHWAVE_PARALLEL_H
+#include <stdint.h>
 #include <petscdmda.h>
 #include "sph_particles.h"
 
@@ -85,9 +86,13 @@ typedef struct {
   PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;
   PetscReal *x, *y;
-  /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once */
+  /* the pair list (CellListBuildPairs): one bit per candidate of the listed loop (CellListForEachListedPair), set
+     where the pair is listed; about 5 bytes per particle, where a 32-bit partner index per pair took 50 */
   PetscBool  listed;
-  PetscInt  *pstart, *pj, pcap, pscap;
+  uint64_t  *pbits;
+  PetscInt64 pbcap, npairs;       /* words of pbits; pairs listed */
+  PetscInt   maxcell, jcap;       /* the fullest cell at the listing */
+  PetscInt  *jscratch;            /* the candidates of one cell (CellListCandidates): 10 maxcell */
 } CellList;
 
 /* Cells of the rank's box widened by radius (the halo's) on every side, as narrow as support (2h) allows: finer
