@@ -24,7 +24,7 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
         const PetscInt di = ci + off[o][0], dj = cj + off[o][1];
         if (di < 0 || di >= gx || dj >= gy) continue;
         const PetscInt d = di + gx * dj;
-        if (!cl->nown[c] && !cl->nown[d]) continue;
+        if (!cl->owned[c] && !cl->owned[d]) continue;
         if (fend[c] == start[c] && fend[d] == start[d]) continue; /* no fluid on either side */
         for (PetscInt i = start[c]; i < start[c + 1]; i++) {
           const PetscReal xi = x[i], yi = y[i];
@@ -57,7 +57,7 @@ static inline void CellListCandidates(const CellList *cl, PetscInt ci, PetscInt 
   *self = 0;
   for (int o = 0; o < 5; o++) {
     const PetscInt di = ci + off[o][0], dj = cj + off[o][1], d = di + gx * dj;
-    if (di < 0 || di >= gx || dj >= cl->gy || (!cl->nown[c] && !cl->nown[d])) continue;
+    if (di < 0 || di >= gx || dj >= cl->gy || (!cl->owned[c] && !cl->owned[d])) continue;
     for (PetscInt j = cl->start[d]; j < cl->start[d + 1]; j++) jf[a++] = j;
     if (o == 0) *self = a;
     else
@@ -124,7 +124,7 @@ static inline __attribute__((always_inline)) void CellListForEachBoundaryFluidPa
   for (PetscInt cj = 0; cj < gy; cj++) {
     for (PetscInt ci = 0; ci < gx; ci++) {
       const PetscInt c = ci + gx * cj;
-      if (!cl->nown[c] || fend[c] == start[c + 1]) continue; /* no owned particles or no boundary particles */
+      if (!cl->owned[c] || fend[c] == start[c + 1]) continue; /* no owned particles or no boundary particles */
       for (PetscInt dj = cj - 1; dj <= cj + 1; dj++) {
         if (dj < 0 || dj >= gy) continue;
         for (PetscInt di = ci - 1; di <= ci + 1; di++) {
@@ -164,7 +164,7 @@ static inline __attribute__((always_inline)) void CellListForEachNeighbourInOrde
   for (PetscInt cj = 0; cj < gy; cj++) {
     for (PetscInt ci = 0; ci < gx; ci++) {
       const PetscInt c = ci + gx * cj;
-      if (!cl->nown[c]) continue;
+      if (!cl->owned[c]) continue;
       for (PetscInt i = boundary_only ? fend[c] : start[c]; i < start[c + 1]; i++) {
         if (src[i] >= nowned) continue;
         const PetscReal xi = x[i], yi = y[i];

@@ -78,10 +78,8 @@ typedef struct {
   PetscReal  lo[2], iw[2];        /* their origin and inverse width (width at least the support 2h) */
   PetscInt  *start;               /* gx*gy + 1 offsets into the sorted slots */
   PetscInt  *fend;                /* end of each cell's fluid slots: [start[c], fend[c]) fluid, then the others */
-  PetscInt  *bcursor;             /* scratch for the scatter of the others */
-  PetscInt  *nown;                /* owned particles per cell */
-  PetscInt  *cursor;              /* scratch for the scatter */
-  PetscInt  *cell;                /* per input particle (scratch) */
+  unsigned char *owned;           /* 1 where the cell holds an owned particle: 9 bytes a cell in all, for the
+                                     many empty cells of a tank the water fills a part of */
   PetscInt  *src;                 /* input index of each slot: < nowned an owned particle, else ghost src - nowned */
   PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;

@@ -16,15 +16,15 @@ PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal sup
     if (d == 0) cl->gx = g;
     else cl->gy = g;
   }
-  PetscCall(PetscCalloc5(cl->gx * cl->gy + 1, &cl->start, cl->gx * cl->gy, &cl->nown, cl->gx * cl->gy, &cl->cursor, cl->gx * cl->gy, &cl->fend, cl->gx * cl->gy, &cl->bcursor));
+  PetscCall(PetscCalloc3(cl->gx * cl->gy + 1, &cl->start, cl->gx * cl->gy, &cl->fend, cl->gx * cl->gy, &cl->owned));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode CellListDestroy(CellList *cl)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree5(cl->cell, cl->src, cl->slot, cl->x, cl->y));
-  PetscCall(PetscFree5(cl->start, cl->nown, cl->cursor, cl->fend, cl->bcursor));
+  PetscCall(PetscFree4(cl->src, cl->slot, cl->x, cl->y));
+  PetscCall(PetscFree3(cl->start, cl->fend, cl->owned));
   PetscCall(PetscFree(cl->pbits));
   PetscCall(PetscFree(cl->jscratch));
   PetscFunctionReturn(0);
@@ -34,16 +34,21 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
 {
   PetscFunctionBeginUser;
   if (n <= cl->cap) PetscFunctionReturn(0);
-  PetscCall(PetscFree5(cl->cell, cl->src, cl->slot, cl->x, cl->y));
+  PetscCall(PetscFree4(cl->src, cl->slot, cl->x, cl->y));
   cl->cap = ParticleCapacity(cl->cap, n);
-  PetscCall(PetscMalloc5(cl->cap, &cl->cell, cl->cap, &cl->src, cl->cap, &cl->slot, cl->cap, &cl->x, cl->cap, &cl->y));
+  PetscCall(PetscMalloc4(cl->cap, &cl->src, cl->cap, &cl->slot, cl->cap, &cl->x, cl->cap, &cl->y));
   PetscFunctionReturn(0);
+}
+
+/* The cell of position r, the one rule of both passes of the sort. */
+static inline PetscInt CellOf(const CellList *cl, const PetscReal *r)
+{
+  return DecompCellIndex((r[0] - cl->lo[0]) * cl->iw[0], cl->gx) + cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * cl->iw[1], cl->gy);
 }
 
 PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg)
 {
-  const PetscInt  ntot = n + ng, ncell = cl->gx * cl->gy;
-  const PetscReal iw0 = cl->iw[0], iw1 = cl->iw[1];
+  const PetscInt ntot = n + ng, ncell = cl->gx * cl->gy;
 
   PetscFunctionBeginUser;
   PetscCall(Reserve(cl, ntot));
@@ -51,26 +56,31 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
   cl->nowned = n;
   cl->listed = PETSC_FALSE;
   for (PetscInt c = 0; c <= ncell; c++) cl->start[c] = 0;
-  for (PetscInt c = 0; c < ncell; c++) cl->nown[c] = cl->fend[c] = 0;
-  for (PetscInt q = 0; q < ntot; q++) {
-    const PetscReal *r = q < n ? &x[2 * q] : &xg[2 * (q - n)];
-    const PetscInt   c = DecompCellIndex((r[0] - cl->lo[0]) * iw0, cl->gx) + cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * iw1, cl->gy);
-    const PetscInt   k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
-    cl->cell[q] = k == SPH_KIND_FLUID ? c : -1 - c; /* the sign keeps the kind for the scatter */
+  for (PetscInt c = 0; c < ncell; c++) {
+    cl->fend[c]  = 0;
+    cl->owned[c] = 0;
+  }
+  for (PetscInt q = 0; q < ntot; q++) { /* counts: all in start[c + 1], fluid in fend[c] */
+    const PetscInt c = CellOf(cl, q < n ? &x[2 * q] : &xg[2 * (q - n)]);
+    const PetscInt k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
     cl->start[c + 1]++;
     if (k == SPH_KIND_FLUID) cl->fend[c]++;
-    if (q < n) cl->nown[c]++;
+    if (q < n) cl->owned[c] = 1;
   }
   for (PetscInt c = 0; c < ncell; c++) cl->start[c + 1] += cl->start[c];
+  /* start[c] and fend[c] serve as the scatter's cursors, from the end of the cell's fluid and from the end of the
+     cell down, so no scratch per cell: a scatter from the last particle down keeps each cell's slots in input
+     order and leaves them at the start and the fluid end */
   for (PetscInt c = 0; c < ncell; c++) {
-    cl->cursor[c]  = cl->start[c];
-    cl->fend[c]   += cl->start[c];
-    cl->bcursor[c] = cl->fend[c];
+    const PetscInt f = cl->start[c] + cl->fend[c];
+    cl->fend[c]      = cl->start[c + 1];
+    cl->start[c]     = f;
   }
-  for (PetscInt q = 0; q < ntot; q++) {
+  for (PetscInt q = ntot - 1; q >= 0; q--) {
     const PetscReal *r = q < n ? &x[2 * q] : &xg[2 * (q - n)];
-    const PetscInt   c = cl->cell[q];
-    const PetscInt   s = c >= 0 ? cl->cursor[c]++ : cl->bcursor[-1 - c]++;
+    const PetscInt   c = CellOf(cl, r);
+    const PetscInt   k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
+    const PetscInt   s = k == SPH_KIND_FLUID ? --cl->start[c] : --cl->fend[c];
     cl->x[s]    = r[0];
     cl->y[s]    = r[1];
     cl->src[s]  = q;
