@@ -3,13 +3,14 @@
    from the particle table. */
 #ifndef SPHWAVE_PARALLEL_H
 #define SPHWAVE_PARALLEL_H
+#include <stdint.h>
 #include <petscdmda.h>
 #include "sph_particles.h"
 
 /* The cell grid: cells at least 2h + skin wide, so all neighbours of a particle that drifted at most skin/2 out of
    its rank's box are in the one-cell ring around that box. */
 typedef struct {
-  DM          da;
+  MPI_Comm    comm;               /* the DMDA that decided the cuts is gone once read (DecompCreate, DecompRecut) */
   PetscInt    M, N;               /* global cells */
   PetscReal   lo[2], w[2];        /* origin and cell width, m */
   PetscInt    xs, ys, xm, ym;     /* owned cells */
@@ -77,17 +78,19 @@ typedef struct {
   PetscReal  lo[2], iw[2];        /* their origin and inverse width (width at least the support 2h) */
   PetscInt  *start;               /* gx*gy + 1 offsets into the sorted slots */
   PetscInt  *fend;                /* end of each cell's fluid slots: [start[c], fend[c]) fluid, then the others */
-  PetscInt  *bcursor;             /* scratch for the scatter of the others */
-  PetscInt  *nown;                /* owned particles per cell */
-  PetscInt  *cursor;              /* scratch for the scatter */
-  PetscInt  *cell;                /* per input particle (scratch) */
+  unsigned char *owned;           /* 1 where the cell holds an owned particle: 9 bytes a cell in all, for the
+                                     many empty cells of a tank the water fills a part of */
   PetscInt  *src;                 /* input index of each slot: < nowned an owned particle, else ghost src - nowned */
   PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;
   PetscReal *x, *y;
-  /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once */
+  /* the pair list (CellListBuildPairs): one bit per candidate of the listed loop (CellListForEachListedPair), set
+     where the pair is listed; about 5 bytes per particle, where a 32-bit partner index per pair took 50 */
   PetscBool  listed;
-  PetscInt  *pstart, *pj, pcap, pscap;
+  uint64_t  *pbits;
+  PetscInt64 pbcap, npairs;       /* words of pbits; pairs listed */
+  PetscInt   maxcell, jcap;       /* the fullest cell at the listing */
+  PetscInt  *jscratch;            /* the candidates of one cell (CellListCandidates): 10 maxcell */
   PetscReal *xl;                  /* each owned particle's position when the pairs were listed */
   PetscInt   xlcap;
 } CellList;

@@ -1,5 +1,5 @@
 /* Rank-local cell list: a counting sort of owned plus ghost particles over the owned cells and one ring. */
-#include "sph_parallel.h"
+#include "sph_pairloop.h"
 
 PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal support, CellList *cl)
 {
@@ -16,17 +16,17 @@ PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal sup
     if (d == 0) cl->gx = g;
     else cl->gy = g;
   }
-  PetscCall(PetscCalloc5(cl->gx * cl->gy + 1, &cl->start, cl->gx * cl->gy, &cl->nown, cl->gx * cl->gy, &cl->cursor, cl->gx * cl->gy, &cl->fend, cl->gx * cl->gy, &cl->bcursor));
+  PetscCall(PetscCalloc3(cl->gx * cl->gy + 1, &cl->start, cl->gx * cl->gy, &cl->fend, cl->gx * cl->gy, &cl->owned));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode CellListDestroy(CellList *cl)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree5(cl->cell, cl->src, cl->slot, cl->x, cl->y));
-  PetscCall(PetscFree5(cl->start, cl->nown, cl->cursor, cl->fend, cl->bcursor));
-  PetscCall(PetscFree(cl->pstart));
-  PetscCall(PetscFree(cl->pj));
+  PetscCall(PetscFree4(cl->src, cl->slot, cl->x, cl->y));
+  PetscCall(PetscFree3(cl->start, cl->fend, cl->owned));
+  PetscCall(PetscFree(cl->pbits));
+  PetscCall(PetscFree(cl->jscratch));
   PetscCall(PetscFree(cl->xl));
   PetscFunctionReturn(0);
 }
@@ -35,16 +35,21 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
 {
   PetscFunctionBeginUser;
   if (n <= cl->cap) PetscFunctionReturn(0);
-  PetscCall(PetscFree5(cl->cell, cl->src, cl->slot, cl->x, cl->y));
+  PetscCall(PetscFree4(cl->src, cl->slot, cl->x, cl->y));
   cl->cap = ParticleCapacity(cl->cap, n);
-  PetscCall(PetscMalloc5(cl->cap, &cl->cell, cl->cap, &cl->src, cl->cap, &cl->slot, cl->cap, &cl->x, cl->cap, &cl->y));
+  PetscCall(PetscMalloc4(cl->cap, &cl->src, cl->cap, &cl->slot, cl->cap, &cl->x, cl->cap, &cl->y));
   PetscFunctionReturn(0);
+}
+
+/* The cell of position r, the one rule of both passes of the sort. */
+static inline PetscInt CellOf(const CellList *cl, const PetscReal *r)
+{
+  return DecompCellIndex((r[0] - cl->lo[0]) * cl->iw[0], cl->gx) + cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * cl->iw[1], cl->gy);
 }
 
 PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg)
 {
-  const PetscInt  ntot = n + ng, ncell = cl->gx * cl->gy;
-  const PetscReal iw0 = cl->iw[0], iw1 = cl->iw[1];
+  const PetscInt ntot = n + ng, ncell = cl->gx * cl->gy;
 
   PetscFunctionBeginUser;
   PetscCall(Reserve(cl, ntot));
@@ -52,26 +57,31 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
   cl->nowned = n;
   cl->listed = PETSC_FALSE;
   for (PetscInt c = 0; c <= ncell; c++) cl->start[c] = 0;
-  for (PetscInt c = 0; c < ncell; c++) cl->nown[c] = cl->fend[c] = 0;
-  for (PetscInt q = 0; q < ntot; q++) {
-    const PetscReal *r = q < n ? &x[2 * q] : &xg[2 * (q - n)];
-    const PetscInt   c = DecompCellIndex((r[0] - cl->lo[0]) * iw0, cl->gx) + cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * iw1, cl->gy);
-    const PetscInt   k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
-    cl->cell[q] = k == SPH_KIND_FLUID ? c : -1 - c; /* the sign keeps the kind for the scatter */
+  for (PetscInt c = 0; c < ncell; c++) {
+    cl->fend[c]  = 0;
+    cl->owned[c] = 0;
+  }
+  for (PetscInt q = 0; q < ntot; q++) { /* counts: all in start[c + 1], fluid in fend[c] */
+    const PetscInt c = CellOf(cl, q < n ? &x[2 * q] : &xg[2 * (q - n)]);
+    const PetscInt k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
     cl->start[c + 1]++;
     if (k == SPH_KIND_FLUID) cl->fend[c]++;
-    if (q < n) cl->nown[c]++;
+    if (q < n) cl->owned[c] = 1;
   }
   for (PetscInt c = 0; c < ncell; c++) cl->start[c + 1] += cl->start[c];
+  /* start[c] and fend[c] serve as the scatter's cursors, from the end of the cell's fluid and from the end of the
+     cell down, so no scratch per cell: a scatter from the last particle down keeps each cell's slots in input
+     order and leaves them at the start and the fluid end */
   for (PetscInt c = 0; c < ncell; c++) {
-    cl->cursor[c]  = cl->start[c];
-    cl->fend[c]   += cl->start[c];
-    cl->bcursor[c] = cl->fend[c];
+    const PetscInt f = cl->start[c] + cl->fend[c];
+    cl->fend[c]      = cl->start[c + 1];
+    cl->start[c]     = f;
   }
-  for (PetscInt q = 0; q < ntot; q++) {
+  for (PetscInt q = ntot - 1; q >= 0; q--) {
     const PetscReal *r = q < n ? &x[2 * q] : &xg[2 * (q - n)];
-    const PetscInt   c = cl->cell[q];
-    const PetscInt   s = c >= 0 ? cl->cursor[c]++ : cl->bcursor[-1 - c]++;
+    const PetscInt   c = CellOf(cl, r);
+    const PetscInt   k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
+    const PetscInt   s = k == SPH_KIND_FLUID ? --cl->start[c] : --cl->fend[c];
     cl->x[s]    = r[0];
     cl->y[s]    = r[1];
     cl->src[s]  = q;
@@ -93,54 +103,75 @@ PetscInt CellListStencilMax(const CellList *cl)
   return best;
 }
 
+/* Room for need more words of the list after the nw written. */
+static PetscErrorCode ReserveBits(CellList *cl, PetscInt64 nw, PetscInt64 need)
+{
+  uint64_t *n;
+
+  PetscFunctionBeginUser;
+  if (nw + need <= cl->pbcap) PetscFunctionReturn(0);
+  /* a word per slot holds the ~35 candidates of a particle in a full 2.1 h lattice */
+  cl->pbcap = PetscMax(2 * cl->pbcap, (PetscInt64)ParticleCapacity(0, cl->n)) + need;
+  PetscCall(PetscMalloc1(cl->pbcap, &n));
+  PetscCall(PetscArraycpy(n, cl->pbits, nw));
+  PetscCall(PetscFree(cl->pbits));
+  cl->pbits = n;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
 {
-  /* half stencil as in CellListForEachPair, but i outermost so that each slot's partners are contiguous */
-  static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const PetscInt   gx = cl->gx, gy = cl->gy, nowned = cl->nowned;
   const PetscInt  *src = cl->src, *start = cl->start, *fend = cl->fend;
   const PetscReal *x = cl->x, *y = cl->y;
-  PetscInt         np = 0;
+  PetscInt        *jf, *jb;
+  PetscInt64       nw = 0, np = 0;
+  uint64_t         acc = 0; /* the word being filled, nacc bits so far */
+  int              nacc = 0;
 
   PetscFunctionBeginUser;
-  if (cl->pscap < cl->n + 1) {
-    PetscCall(PetscFree(cl->pstart));
-    cl->pscap = cl->cap + 1;
-    PetscCall(PetscMalloc1(cl->pscap, &cl->pstart));
+  cl->maxcell = 0;
+  for (PetscInt c = 0; c < gx * gy; c++) cl->maxcell = PetscMax(cl->maxcell, start[c + 1] - start[c]);
+  if (10 * cl->maxcell > cl->jcap) {
+    PetscCall(PetscFree(cl->jscratch));
+    cl->jcap = 10 * cl->maxcell + 64;
+    PetscCall(PetscMalloc1(cl->jcap, &cl->jscratch));
   }
-  for (PetscInt s = 0; s <= cl->n; s++) cl->pstart[s] = 0;
+  jf = cl->jscratch;
+  jb = cl->jscratch + 5 * cl->maxcell;
   for (PetscInt cj = 0; cj < gy; cj++) {
     for (PetscInt ci = 0; ci < gx; ci++) {
       const PetscInt c = ci + gx * cj;
+      PetscInt       nf, self, nb;
+      if (start[c] == start[c + 1]) continue;
+      CellListCandidates(cl, ci, cj, jf, &nf, &self, jb, &nb);
+      PetscCall(ReserveBits(cl, nw, ((start[c + 1] - start[c]) * PetscMax(nf, nb)) / 64 + 2));
       for (PetscInt i = start[c]; i < start[c + 1]; i++) {
         const PetscReal xi = x[i], yi = y[i];
-        const int       oi = src[i] < nowned, fi = i < fend[c];
-        cl->pstart[i] = np;
-        for (int o = 0; o < 5; o++) {
-          const PetscInt di = ci + off[o][0], dj = cj + off[o][1];
-          if (di < 0 || di >= gx || dj >= gy) continue;
-          const PetscInt d = di + gx * dj;
-          if (!cl->nown[c] && !cl->nown[d]) continue;
-          const PetscInt jend = fi ? start[d + 1] : fend[d];
-          if (np + (jend - start[d]) > cl->pcap) { /* room for this whole cell's worth */
-            PetscInt *n;
-            cl->pcap = 2 * cl->pcap + (jend - start[d]) + 16 * cl->n;
-            PetscCall(PetscMalloc1(cl->pcap, &n));
-            PetscCall(PetscArraycpy(n, cl->pj, np));
-            PetscCall(PetscFree(cl->pj));
-            cl->pj = n;
-          }
-          for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
-            if (!oi && src[j] >= nowned) continue;
-            const PetscReal dx = xi - x[j], dy = yi - y[j];
-            if (dx * dx + dy * dy < rl2) cl->pj[np++] = j;
+        const int       oi = src[i] < nowned;
+        const PetscInt  k0 = i < fend[c] && self ? i + 1 - start[c] : 0;
+        const PetscInt *seq = i < fend[c] ? jf + k0 : jb, len = i < fend[c] ? nf - k0 : nb;
+        for (PetscInt k = 0; k < len; k++) {
+          const PetscInt  j  = seq[k];
+          const PetscReal dx = xi - x[j], dy = yi - y[j];
+          const int       in = (oi || src[j] < nowned) && dx * dx + dy * dy < rl2; /* a ghost pair is the other rank's */
+          acc |= (uint64_t)in << nacc;
+          np += in;
+          if (++nacc == 64) {
+            cl->pbits[nw++] = acc;
+            acc = 0;
+            nacc = 0;
           }
         }
       }
     }
   }
-  cl->pstart[cl->n] = np;
-  cl->listed        = PETSC_TRUE;
+  if (nacc) {
+    PetscCall(ReserveBits(cl, nw, 1));
+    cl->pbits[nw++] = acc;
+  }
+  cl->npairs = np;
+  cl->listed = PETSC_TRUE;
   if (cl->xlcap < cl->nowned) { /* the moves that decide whether the list still serves count from here */
     PetscCall(PetscFree(cl->xl));
     cl->xlcap = ParticleCapacity(cl->xlcap, cl->nowned);
