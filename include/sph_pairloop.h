@@ -42,73 +42,18 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
   }
 }
 
-/* The candidates of the pair list, the one rule CellListBuildPairs and CellListForEachListedPair share (they must
-   agree bit for bit): a slot i of cell c meets, in this order, the slots after it in c, then those of the east,
-   north-west, north and north-east cells (each inside the grid, and c or it holding an owned particle): all of
-   them if i is fluid, their fluid if not. Lists them for cell c: jf[] for its fluid, the slots after i from
-   jf[i + 1 - start[c]] on (*self: the cell's own slots at the front of jf, 0 if it has none there), jb[] for the
-   others. jf and jb need room for 5 times the fullest cell. */
-static inline void CellListCandidates(const CellList *cl, PetscInt ci, PetscInt cj, PetscInt *jf, PetscInt *nf, PetscInt *self, PetscInt *jb, PetscInt *nb)
-{
-  static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const PetscInt   gx = cl->gx, c = ci + gx * cj;
-  PetscInt         a = 0, z = 0;
-
-  *self = 0;
-  for (int o = 0; o < 5; o++) {
-    const PetscInt di = ci + off[o][0], dj = cj + off[o][1], d = di + gx * dj;
-    if (di < 0 || di >= gx || dj >= cl->gy || (!cl->owned[c] && !cl->owned[d])) continue;
-    for (PetscInt j = cl->start[d]; j < cl->start[d + 1]; j++) jf[a++] = j;
-    if (o == 0) *self = a;
-    else
-      for (PetscInt j = cl->start[d]; j < cl->fend[d]; j++) jb[z++] = j;
-  }
-  *nf = a;
-  *nb = z;
-}
-
-/* k (1 to 64) bits of the pair list from bit b on, the first in the lowest bit. */
-static inline uint64_t CellListBits(const uint64_t *w, PetscInt64 b, int k)
-{
-  const PetscInt64 q = b >> 6;
-  const int        s = (int)(b & 63);
-  uint64_t         v = w[q] >> s;
-  if (s && s + k > 64) v |= w[q + 1] << (64 - s);
-  return k == 64 ? v : v & ((UINT64_C(1) << k) - 1);
-}
-
-/* The same pairs from the pair list (CellListBuildPairs), those closer than sqrt(rc2) now, in the list's order: slot
-   i, then its candidates' order. */
+/* The same pairs from the pair list (CellListBuildPairs), those closer than sqrt(rc2) now. */
 static inline __attribute__((always_inline)) void CellListForEachListedPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)
 {
-  const PetscInt   gx = cl->gx, gy = cl->gy;
   const PetscReal *x = cl->x, *y = cl->y;
-  const PetscInt  *start = cl->start, *fend = cl->fend;
-  const uint64_t  *bits = cl->pbits;
-  PetscInt        *jf = cl->jscratch, *jb = jf + 5 * cl->maxcell;
-  PetscInt64       b = 0;
+  const PetscInt  *pstart = cl->pstart, *pj = cl->pj, n = cl->n;
 
-  for (PetscInt cj = 0; cj < gy; cj++) {
-    for (PetscInt ci = 0; ci < gx; ci++) {
-      const PetscInt c = ci + gx * cj;
-      PetscInt       nf, self, nb;
-      if (start[c] == start[c + 1]) continue;
-      CellListCandidates(cl, ci, cj, jf, &nf, &self, jb, &nb);
-      for (PetscInt i = start[c]; i < start[c + 1]; i++) {
-        const PetscReal xi = x[i], yi = y[i];
-        const PetscInt  k0 = i < fend[c] && self ? i + 1 - start[c] : 0;
-        const PetscInt *seq = i < fend[c] ? jf + k0 : jb, len = i < fend[c] ? nf - k0 : nb;
-        for (PetscInt k = 0; k < len; k += 64) {
-          const int m = len - k < 64 ? (int)(len - k) : 64;
-          uint64_t  w = CellListBits(bits, b, m);
-          b += m;
-          for (; w; w &= w - 1) {
-            const PetscInt  j  = seq[k + __builtin_ctzll(w)];
-            const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
-            if (r2 < rc2) fn(ctx, i, j, dx, dy, r2);
-          }
-        }
-      }
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal xi = x[i], yi = y[i];
+    for (PetscInt k = pstart[i]; k < pstart[i + 1]; k++) {
+      const PetscInt  j  = pj[k];
+      const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+      if (r2 < rc2) fn(ctx, i, j, dx, dy, r2);
     }
   }
 }

@@ -3,7 +3,6 @@
    from the particle table. */
 #ifndef SPHWAVE_PARALLEL_H
 #define SPHWAVE_PARALLEL_H
-#include <stdint.h>
 #include <petscdmda.h>
 #include "sph_particles.h"
 
@@ -84,13 +83,9 @@ typedef struct {
   PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;
   PetscReal *x, *y;
-  /* the pair list (CellListBuildPairs): one bit per candidate of the listed loop (CellListForEachListedPair), set
-     where the pair is listed; about 5 bytes per particle, where a 32-bit partner index per pair took 50 */
+  /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once */
   PetscBool  listed;
-  uint64_t  *pbits;
-  PetscInt64 pbcap, npairs;       /* words of pbits; pairs listed */
-  PetscInt   maxcell, jcap;       /* the fullest cell at the listing */
-  PetscInt  *jscratch;            /* the candidates of one cell (CellListCandidates): 10 maxcell */
+  PetscInt  *pstart, *pj, pcap, pscap;
   PetscReal *xl;                  /* each owned particle's position when the pairs were listed */
   PetscInt   xlcap;
 } CellList;

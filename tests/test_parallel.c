@@ -30,7 +30,6 @@ static inline __attribute__((always_inline)) void CountPair(void *ctx, PetscInt 
 }
 
 static void CountAll(const CellList *cl, PetscReal rc2, CountCtx *c) { CellListForEachPair(cl, rc2, c, CountPair); }
-static void CountListed(const CellList *cl, PetscReal rc2, CountCtx *c) { CellListForEachListedPair(cl, rc2, c, CountPair); }
 
 START_TEST(neighbours_match_brute_force)
 {
@@ -96,15 +95,12 @@ START_TEST(neighbours_match_brute_force)
     ck_assert(HaloExchange(&halo, &dec, &own) == 0);
   }
   ck_assert(CellListBuild(&cl, n, x, NULL, halo.nghost, halo.ghost.x, NULL) == 0);
-  for (int listed = 0; listed < 2; listed++) { /* the cells' loop, then the pair list's (listed at the support) */
+  {
     PetscInt  *count = calloc(cl.n, sizeof(PetscInt));
     PetscReal *idsum = calloc(cl.n, sizeof(PetscReal)), *idsq = calloc(cl.n, sizeof(PetscReal)), *id = malloc(sizeof(PetscReal) * (cl.n + 1));
     for (PetscInt s = 0; s < cl.n; s++) id[s] = cl.src[s] < n ? m[cl.src[s]] : halo.ghost.m[cl.src[s] - n]; /* ghosts carry their id as mass */
     CountCtx c = {count, idsum, idsq, id};
-    if (listed) {
-      ck_assert(CellListBuildPairs(&cl, rc * rc) == 0);
-      CountListed(&cl, rc * rc, &c);
-    } else CountAll(&cl, rc * rc, &c);
+    CountAll(&cl, rc * rc, &c);
     for (PetscInt q = 0; q < n; q++) {
       const PetscInt s = cl.slot[q], id = (PetscInt)m[q];
       PetscInt       bc = 0;
@@ -118,7 +114,7 @@ START_TEST(neighbours_match_brute_force)
     }
     free(count); free(idsum); free(idsq); free(id);
   }
-  ck_assert_msg(AllTrue(bad == 0), "neighbour sets (cells' loop, then pair list) differ from brute force for %" PetscInt_FMT " particle checks on some rank", bad);
+  ck_assert_msg(AllTrue(bad == 0), "neighbour sets differ from brute force for %" PetscInt_FMT " particles on some rank", bad);
   free(all); free(x); free(v); free(rho); free(m); free(kind);
   ck_assert(CellListDestroy(&cl) == 0);
   ck_assert(HaloDestroy(&halo) == 0);

@@ -1,5 +1,5 @@
 /* Rank-local cell list: a counting sort of owned plus ghost particles over the owned cells and one ring. */
-#include "sph_pairloop.h"
+#include "sph_parallel.h"
 
 PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal support, CellList *cl)
 {
@@ -25,8 +25,8 @@ PetscErrorCode CellListDestroy(CellList *cl)
   PetscFunctionBeginUser;
   PetscCall(PetscFree4(cl->src, cl->slot, cl->x, cl->y));
   PetscCall(PetscFree3(cl->start, cl->fend, cl->owned));
-  PetscCall(PetscFree(cl->pbits));
-  PetscCall(PetscFree(cl->jscratch));
+  PetscCall(PetscFree(cl->pstart));
+  PetscCall(PetscFree(cl->pj));
   PetscCall(PetscFree(cl->xl));
   PetscFunctionReturn(0);
 }
@@ -103,75 +103,54 @@ PetscInt CellListStencilMax(const CellList *cl)
   return best;
 }
 
-/* Room for need more words of the list after the nw written. */
-static PetscErrorCode ReserveBits(CellList *cl, PetscInt64 nw, PetscInt64 need)
-{
-  uint64_t *n;
-
-  PetscFunctionBeginUser;
-  if (nw + need <= cl->pbcap) PetscFunctionReturn(0);
-  /* a word per slot holds the ~35 candidates of a particle in a full 2.1 h lattice */
-  cl->pbcap = PetscMax(2 * cl->pbcap, (PetscInt64)ParticleCapacity(0, cl->n)) + need;
-  PetscCall(PetscMalloc1(cl->pbcap, &n));
-  PetscCall(PetscArraycpy(n, cl->pbits, nw));
-  PetscCall(PetscFree(cl->pbits));
-  cl->pbits = n;
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
 {
+  /* half stencil as in CellListForEachPair, but i outermost so that each slot's partners are contiguous */
+  static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const PetscInt   gx = cl->gx, gy = cl->gy, nowned = cl->nowned;
   const PetscInt  *src = cl->src, *start = cl->start, *fend = cl->fend;
   const PetscReal *x = cl->x, *y = cl->y;
-  PetscInt        *jf, *jb;
-  PetscInt64       nw = 0, np = 0;
-  uint64_t         acc = 0; /* the word being filled, nacc bits so far */
-  int              nacc = 0;
+  PetscInt         np = 0;
 
   PetscFunctionBeginUser;
-  cl->maxcell = 0;
-  for (PetscInt c = 0; c < gx * gy; c++) cl->maxcell = PetscMax(cl->maxcell, start[c + 1] - start[c]);
-  if (10 * cl->maxcell > cl->jcap) {
-    PetscCall(PetscFree(cl->jscratch));
-    cl->jcap = 10 * cl->maxcell + 64;
-    PetscCall(PetscMalloc1(cl->jcap, &cl->jscratch));
+  if (cl->pscap < cl->n + 1) {
+    PetscCall(PetscFree(cl->pstart));
+    cl->pscap = cl->cap + 1;
+    PetscCall(PetscMalloc1(cl->pscap, &cl->pstart));
   }
-  jf = cl->jscratch;
-  jb = cl->jscratch + 5 * cl->maxcell;
+  for (PetscInt s = 0; s <= cl->n; s++) cl->pstart[s] = 0;
   for (PetscInt cj = 0; cj < gy; cj++) {
     for (PetscInt ci = 0; ci < gx; ci++) {
       const PetscInt c = ci + gx * cj;
-      PetscInt       nf, self, nb;
-      if (start[c] == start[c + 1]) continue;
-      CellListCandidates(cl, ci, cj, jf, &nf, &self, jb, &nb);
-      PetscCall(ReserveBits(cl, nw, ((start[c + 1] - start[c]) * PetscMax(nf, nb)) / 64 + 2));
       for (PetscInt i = start[c]; i < start[c + 1]; i++) {
         const PetscReal xi = x[i], yi = y[i];
-        const int       oi = src[i] < nowned;
-        const PetscInt  k0 = i < fend[c] && self ? i + 1 - start[c] : 0;
-        const PetscInt *seq = i < fend[c] ? jf + k0 : jb, len = i < fend[c] ? nf - k0 : nb;
-        for (PetscInt k = 0; k < len; k++) {
-          const PetscInt  j  = seq[k];
-          const PetscReal dx = xi - x[j], dy = yi - y[j];
-          const int       in = (oi || src[j] < nowned) && dx * dx + dy * dy < rl2; /* a ghost pair is the other rank's */
-          acc |= (uint64_t)in << nacc;
-          np += in;
-          if (++nacc == 64) {
-            cl->pbits[nw++] = acc;
-            acc = 0;
-            nacc = 0;
+        const int       oi = src[i] < nowned, fi = i < fend[c];
+        cl->pstart[i] = np;
+        for (int o = 0; o < 5; o++) {
+          const PetscInt di = ci + off[o][0], dj = cj + off[o][1];
+          if (di < 0 || di >= gx || dj >= gy) continue;
+          const PetscInt d = di + gx * dj;
+          if (!cl->owned[c] && !cl->owned[d]) continue;
+          const PetscInt jend = fi ? start[d + 1] : fend[d];
+          if (np + (jend - start[d]) > cl->pcap) { /* room for this whole cell's worth */
+            PetscInt *n;
+            cl->pcap = 2 * cl->pcap + (jend - start[d]) + 16 * cl->n;
+            PetscCall(PetscMalloc1(cl->pcap, &n));
+            PetscCall(PetscArraycpy(n, cl->pj, np));
+            PetscCall(PetscFree(cl->pj));
+            cl->pj = n;
+          }
+          for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
+            if (!oi && src[j] >= nowned) continue;
+            const PetscReal dx = xi - x[j], dy = yi - y[j];
+            if (dx * dx + dy * dy < rl2) cl->pj[np++] = j;
           }
         }
       }
     }
   }
-  if (nacc) {
-    PetscCall(ReserveBits(cl, nw, 1));
-    cl->pbits[nw++] = acc;
-  }
-  cl->npairs = np;
-  cl->listed = PETSC_TRUE;
+  cl->pstart[cl->n] = np;
+  cl->listed        = PETSC_TRUE;
   if (cl->xlcap < cl->nowned) { /* the moves that decide whether the list still serves count from here */
     PetscCall(PetscFree(cl->xl));
     cl->xlcap = ParticleCapacity(cl->xlcap, cl->nowned);

@@ -228,7 +228,7 @@ void SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, Pets
 {
   *candidates = *within = 0;
   if (cl->listed) { /* the sums test the listed pairs */
-    *candidates = cl->npairs;
+    *candidates = cl->pstart[cl->n];
     CellListForEachListedPair(cl, 4.0 * h * h, within, PairCount);
     return;
   }
