@@ -14,7 +14,7 @@ typedef struct {
   SPHRate   *rate;
   PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
   PetscInt   Wcap;
-  PetscReal *wall; /* wall extrapolation: num, den per slot, then the density per slot (-sph_boundary_extrapolate) */
+  PetscReal *wall; /* wall extrapolation: the density per slot (-sph_boundary_extrapolate) */
   /* the reproducible mode (-sph_reproducible): global id per slot and one particle's sorted neighbours */
   PetscBool     ordered;
   PetscInt64   *gid;
@@ -28,7 +28,8 @@ PetscErrorCode SPHSlotsDestroy(SPHSlots *S);
    one-sided in ascending global id. */
 PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
 /* Wall extrapolation (-sph_boundary_extrapolate): the density of every owned boundary slot from the pressure of
-   the fluid around it (sph_iact_wall), into S->wall + 2 cap (owned fluid slots keep theirs there); after the
+   the fluid around it (sph_iact_wall, its sums held in the slots' rates, which SPHComputeRates zeroes after), into
+   S->wall, one value per slot (owned fluid slots keep theirs there); after the
    ghosts' values come from their owners (HaloUpdateSlots, 1 value), SPHWallApply sets them in every boundary slot. */
 PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);
 void           SPHWallApply(SPHSlots *S, const CellList *cl);

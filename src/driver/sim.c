@@ -174,7 +174,7 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
   PetscCall(PetscLogEventBegin(SimLogEvents.rates, 0, 0, 0, 0));
   if (sim->par.boundary_extrapolate) { /* boundary densities from the fluid around them, ghosts' from their owners */
     PetscCall(SPHComputeWallDensity(&sim->slots, &sim->cl, &sim->par, f));
-    PetscCall(HaloUpdateSlots(&sim->halo, &sim->dec, &sim->cl, 1, sim->slots.wall + 2 * sim->slots.Wcap));
+    PetscCall(HaloUpdateSlots(&sim->halo, &sim->dec, &sim->cl, 1, sim->slots.wall));
     SPHWallApply(&sim->slots, &sim->cl);
     PetscCall(SimGetParticles(sim, &P)); /* and in the swarm, so snapshots and probes show them */
     for (PetscInt q = 0; q < P.n; q++)

@@ -117,7 +117,7 @@ SPH_SUMS(ViscousMCHK, 1, 2, 1)
 
 typedef struct {
   const SPHPart *part;
-  PetscReal     *sums; /* num, den per slot */
+  SPHRate       *sums; /* num in drho, den in mu: the rates are free until SPHComputeRates zeroes them */
   PetscReal      h, f[2];
 } WallCtx;
 
@@ -125,7 +125,7 @@ typedef struct {
 static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
 {
   WallCtx *c = (WallCtx *)ctx;
-  sph_iact_wall(c->h, c->f, &c->part[j], dx, dy, r2, &c->sums[2 * i], &c->sums[2 * i + 1]);
+  sph_iact_wall(c->h, c->f, &c->part[j], dx, dy, r2, &c->sums[i].drho, &c->sums[i].mu);
 }
 
 static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachBoundaryFluidPair(cl, rc2, c, PairWall); }
@@ -140,29 +140,30 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
   if (S->Wcap < S->cap) {
     PetscCall(PetscFree(S->wall));
     S->Wcap = S->cap;
-    PetscCall(PetscMalloc1(3 * S->Wcap, &S->wall));
+    PetscCall(PetscMalloc1(S->Wcap, &S->wall));
   }
-  for (PetscInt s = 0; s < cl->n; s++)
+  for (PetscInt s = 0; s < cl->n; s++) {
     if (S->part[s].kind == SPH_KIND_FLUID) S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
-  PetscCall(PetscArrayzero(S->wall, 2 * S->Wcap));
+    S->rate[s].drho = S->rate[s].mu = 0.0;
+  }
   c.part = S->part;
-  c.sums = S->wall;
+  c.sums = S->rate;
   c.h    = par->h;
   c.f[0] = f[0];
   c.f[1] = f[1];
   if (S->ordered) OrderedWall(cl, S, 4.0 * par->h * par->h, &c);
   else SumsWall(cl, 4.0 * par->h * par->h, &c);
-  rho = S->wall + 2 * S->Wcap;
+  rho = S->wall;
   for (PetscInt q = 0; q < cl->nowned; q++) {
     const PetscInt s = cl->slot[q];
-    rho[s] = S->part[s].kind == SPH_KIND_FLUID ? S->part[s].rho : sph_eos_density(sph_wall_pressure(S->wall[2 * s], S->wall[2 * s + 1]), par->rho0, par->B, par->gamma);
+    rho[s] = S->part[s].kind == SPH_KIND_FLUID ? S->part[s].rho : sph_eos_density(sph_wall_pressure(S->rate[s].drho, S->rate[s].mu), par->rho0, par->B, par->gamma);
   }
   PetscFunctionReturn(0);
 }
 
 void SPHWallApply(SPHSlots *S, const CellList *cl)
 {
-  const PetscReal *rho = S->wall + 2 * S->Wcap;
+  const PetscReal *rho = S->wall;
   for (PetscInt s = 0; s < cl->n; s++)
     if (S->part[s].kind != SPH_KIND_FLUID) S->part[s].rho = rho[s];
 }
