@@ -187,7 +187,7 @@ START_TEST(rates_match_all_pairs)
     ck_assert(SPHSlotsGather(&S, &cl, &own, &halo.ghost) == 0);
     if (extrap) {
       ck_assert(SPHComputeWallDensity(&S, &cl, &par, f) == 0);
-      ck_assert(HaloUpdateSlots(&halo, &dec, &cl, 1, S.wall + 2 * S.Wcap) == 0);
+      ck_assert(HaloUpdateSlots(&halo, &dec, &cl, 1, S.wall) == 0);
       SPHWallApply(&S, &cl);
     }
     /* all-pairs kernel gradient correction of every particle */
