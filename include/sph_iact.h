@@ -13,7 +13,7 @@
 /* What the sums read of one particle. */
 typedef struct {
   PetscReal vx, vy, rho, p, m;
-  PetscInt  kind;
+  PetscInt64 kind; /* 64 bits: the vector loop compares it in a lane (sph_iact4.h) */
   PetscReal pr, V; /* p / rho^2 and m / rho, per particle rather than per pair: sph_part_derive */
 } SPHPart;
 

@@ -34,6 +34,7 @@ typedef struct {
   PetscInt64     ghosts, ghosts_max;  /* ghost copies received, all ranks and the largest rank */
   PetscInt       ghost_record;        /* bytes per ghost in the halo messages */
   PetscInt       list_reuses;         /* evaluations that reused the last pair list, ghosts and slots */
+  const char    *pair_sums;           /* which loop evaluates the sums of eq. 4 (SPHRatesLoop) */
 } RunSummary;
 
 /* Creates -output_dir and starts diagnostics.csv (collective). */

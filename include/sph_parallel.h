@@ -83,7 +83,8 @@ typedef struct {
   PetscInt  *slot;                /* slot of each owned particle, then of each ghost (slot[nowned + g]) */
   PetscInt   nowned;
   PetscReal *x, *y;
-  /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once */
+  /* the pair list (CellListBuildPairs): for slot i, its partners pj[pstart[i] .. pstart[i+1]), each pair once;
+     four entries of 0 follow the last, for loops that read four at a time */
   PetscBool  listed;
   PetscInt  *pstart, *pj, pcap, pscap;
   PetscReal *xl;                  /* each owned particle's position when the pairs were listed */

@@ -10,6 +10,7 @@ typedef struct {
   PetscReal h;          /* smoothing length, m (derived) */
   PetscReal list_skin;  /* pair list reach beyond 2h as a fraction of h; 0: no list */
   PetscInt  list_steps; /* steps a pair list serves at most */
+  PetscBool simd;       /* listed pair sums four pairs at a time where the machine has AVX2 */
   PetscReal skin;       /* extra cell width as a fraction of 2h: particles may drift skin*h before a migration */
   /* fluid */
   PetscReal rho0;       /* reference density, kg/m^3 */

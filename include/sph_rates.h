@@ -42,6 +42,10 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
 /* The pairs the sums' loop tests on this rank (candidates) and those within the support 2h (pairs of two boundary
    particles are never tested), for the benchmarks. */
 void           SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within);
+/* Which loop SPHComputeRates runs with these parameters: "vector4" (the pair list four pairs at a time,
+   sph_iact4.h), "listed" (the pair list, one pair at a time), "cells" (-sph_list_skin 0) or "ordered"
+   (-sph_reproducible). */
+const char    *SPHRatesLoop(const SPHParams *par);
 /* The constants of the pair sums for these parameters and body force. */
 void           SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k);
 #endif

@@ -163,9 +163,13 @@ add_test(NAME reproducible_dambreak COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_E
          ${SPHWAVE} ${RUNDIR}/reproducible_dambreak --ranks 1,2,3,4 --steps 2000)
 set_tests_properties(reproducible_dambreak PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
 # The pair list kept across steps against one listed anew at every step: the same dam break to 1e-10 m.
-add_test(NAME list_age COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_list_age.py
-         ${SPHWAVE} ${RUNDIR}/list_age --ranks 1,2 --steps 1500)
+add_test(NAME list_age COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_loops_agree.py
+         ${SPHWAVE} ${RUNDIR}/list_age --compare list --ranks 1,2 --steps 1500)
 set_tests_properties(list_age PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
+# The vector loop of the sums (sph_iact4.h) against the scalar one, for each of its variants.
+add_test(NAME simd_loop COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_loops_agree.py
+         ${SPHWAVE} ${RUNDIR}/simd_loop --compare simd --ranks 1,2 --steps 1500)
+set_tests_properties(simd_loop PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME reproducible_flume COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.py
          ${SPHWAVE} ${RUNDIR}/reproducible_flume --ranks 1,3 --steps 200 --opts none --options ${FLUME_RANKS} -sph_kgc)
 set_tests_properties(reproducible_flume PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)

@@ -150,7 +150,7 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){.scene = sim->scene.name, .ranks = sim->size, .nfluid = sim->mig.inv.nfluid, .nbound = sim->mig.inv.nbound, .steps = sim->step, .migrations = sim->mig.count, .rebalances = sim->nrebalance, .restarts = sim->run.restarts, .stopped = stopped[0] ? stopped : NULL, .t = sim->t, .wall = sim->run.wall + tnow - t0, .cells = {sim->dec.M, sim->dec.N}, .rank_grid = {sim->dec.pm, sim->dec.pn}, .imbalance_pairs = 1, .imbalance_particles = 1, .list_reuses = sim->nreused};
+  sum = (RunSummary){.scene = sim->scene.name, .ranks = sim->size, .nfluid = sim->mig.inv.nfluid, .nbound = sim->mig.inv.nbound, .steps = sim->step, .migrations = sim->mig.count, .rebalances = sim->nrebalance, .restarts = sim->run.restarts, .stopped = stopped[0] ? stopped : NULL, .t = sim->t, .wall = sim->run.wall + tnow - t0, .cells = {sim->dec.M, sim->dec.N}, .rank_grid = {sim->dec.pm, sim->dec.pn}, .imbalance_pairs = 1, .imbalance_particles = 1, .list_reuses = sim->nreused, .pair_sums = SPHRatesLoop(&sim->par)};
   PetscCall(WorkStats(sim, &sum));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
     char      msg[1024];

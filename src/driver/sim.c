@@ -187,9 +187,8 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
   }
   PetscCall(SPHComputeRates(&sim->slots, &sim->cl, &sim->par, f));
   sim->rates_valid = PETSC_TRUE;
-  for (PetscInt q = 0; q < sim->cl.nowned; q++) { /* ghosts' rates are never used */
-    const PetscInt s = sim->cl.slot[q];
-    if (sim->slots.part[s].kind == SPH_KIND_FLUID) {
+  for (PetscInt s = 0; s < sim->cl.n; s++) { /* in slot order, which streams; ghosts' rates are never used */
+    if (sim->slots.part[s].kind == SPH_KIND_FLUID && sim->cl.src[s] < sim->cl.nowned) {
       sim->slots.rate[s].ax += f[0];
       sim->slots.rate[s].ay += f[1];
     }
@@ -212,24 +211,24 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
   PetscFunctionReturn(0);
 }
 
-/* Monaghan's criteria: force sqrt(h/|a|) and acoustic-viscous h/(c0 + max_j h|v_ij.r_ij|/r_ij^2), times the CFL. */
+/* Monaghan's criteria: force sqrt(h/|a|) and acoustic-viscous h/(c0 + max_j h|v_ij.r_ij|/r_ij^2), times the CFL.
+   Both are decreasing in |a| and mu, also as rounded, so the smallest step over the particles comes from the largest
+   mu and |a|^2: one division and two roots a rank rather than a particle, the same bits. */
 static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
 {
   const CellList *cl = &sim->cl;
+  const SPHRate  *rate = sim->slots.rate;
   const PetscReal h  = sim->par.h;
-  PetscReal       loc = PETSC_MAX_REAL, glob;
+  PetscReal       mu = 0, a2 = 0, loc = PETSC_MAX_REAL, glob;
 
   PetscFunctionBeginUser;
-  for (PetscInt q = 0; q < cl->nowned; q++) {
-    const PetscInt s = cl->slot[q];
-    const SPHRate *r = &sim->slots.rate[s];
-    PetscReal      d = h / (sim->par.c0 + r->mu);
-    if (sim->slots.part[s].kind == SPH_KIND_FLUID) {
-      const PetscReal a = PetscSqrtReal(r->ax * r->ax + r->ay * r->ay);
-      if (a > 0) d = PetscMin(d, PetscSqrtReal(h / a));
-    }
-    if (d < loc) loc = d;
+  for (PetscInt s = 0; s < cl->n; s++) { /* owned slots, in slot order, which streams */
+    if (cl->src[s] >= cl->nowned) continue;
+    mu = PetscMax(mu, rate[s].mu);
+    if (sim->slots.part[s].kind == SPH_KIND_FLUID) a2 = PetscMax(a2, rate[s].ax * rate[s].ax + rate[s].ay * rate[s].ay);
   }
+  if (cl->nowned > 0) loc = h / (sim->par.c0 + mu);
+  if (a2 > 0) loc = PetscMin(loc, PetscSqrtReal(h / PetscSqrtReal(a2)));
   PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPIU_REAL, MPI_MIN, sim->comm));
   glob *= sim->par.cfl;
   PetscCheck(glob > 0 && !PetscIsInfOrNanReal(glob), sim->comm, PETSC_ERR_FP, "Time step %g s at step %" PetscInt_FMT " is not positive and finite: the run has blown up", (double)glob, sim->step);

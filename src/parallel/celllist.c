@@ -103,6 +103,20 @@ PetscInt CellListStencilMax(const CellList *cl)
   return best;
 }
 
+/* Room for cap partners, the first np kept. */
+static PetscErrorCode GrowPairs(CellList *cl, PetscInt np, PetscInt cap)
+{
+  PetscInt *n;
+
+  PetscFunctionBeginUser;
+  cl->pcap = cap;
+  PetscCall(PetscMalloc1(cl->pcap, &n));
+  PetscCall(PetscArraycpy(n, cl->pj, np));
+  PetscCall(PetscFree(cl->pj));
+  cl->pj = n;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
 {
   /* half stencil as in CellListForEachPair, but i outermost so that each slot's partners are contiguous */
@@ -132,14 +146,7 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
           const PetscInt d = di + gx * dj;
           if (!cl->owned[c] && !cl->owned[d]) continue;
           const PetscInt jend = fi ? start[d + 1] : fend[d];
-          if (np + (jend - start[d]) > cl->pcap) { /* room for this whole cell's worth */
-            PetscInt *n;
-            cl->pcap = 2 * cl->pcap + (jend - start[d]) + 16 * cl->n;
-            PetscCall(PetscMalloc1(cl->pcap, &n));
-            PetscCall(PetscArraycpy(n, cl->pj, np));
-            PetscCall(PetscFree(cl->pj));
-            cl->pj = n;
-          }
+          if (np + (jend - start[d]) > cl->pcap) PetscCall(GrowPairs(cl, np, 2 * cl->pcap + (jend - start[d]) + 16 * cl->n)); /* room for this whole cell's worth */
           for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
             if (!oi && src[j] >= nowned) continue;
             const PetscReal dx = xi - x[j], dy = yi - y[j];
@@ -149,6 +156,8 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
       }
     }
   }
+  if (np + 4 > cl->pcap) PetscCall(GrowPairs(cl, np, np + 4));
+  for (PetscInt k = np; k < np + 4; k++) cl->pj[k] = 0; /* a vector loop reads four partners at a time */
   cl->pstart[cl->n] = np;
   cl->listed        = PETSC_TRUE;
   if (cl->xlcap < cl->nowned) { /* the moves that decide whether the list still serves count from here */

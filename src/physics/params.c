@@ -10,6 +10,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_skin", skin, SPH_PARAM_REAL, "Cell skin as a fraction of 2h: migration only after a particle moved skin*h (1)"),
   ENTRY("-sph_list_skin", list_skin, SPH_PARAM_REAL, "Pair list: the pairs closer than 2h + list_skin h are listed and the evaluations run over it, with the same ghosts and cells, while no particle has moved list_skin h / 2 and no migration came between; 0: no list, each evaluation sorts anew and tests the cells' candidates (1)"),
   ENTRY("-sph_list_steps", list_steps, SPH_PARAM_INT, "Steps a pair list serves at most before it is listed anew; a checkpoint (and a signal's stop) waits for the step that lists anew, at most this many steps (1)"),
+  ENTRY("-sph_simd", simd, SPH_PARAM_BOOL, "Evaluate the listed pair sums four pairs at a time (AVX2 builds; not with -sph_kgc or -sph_reproducible): the same scheme, its sums apart from the scalar loop's by round-off; false: the scalar loop"),
   ENTRY("-sph_rho0", rho0, SPH_PARAM_REAL, "Reference density rho0 (kg/m^3)"),
   ENTRY("-sph_gamma", gamma, SPH_PARAM_REAL, "Tait exponent gamma (1)"),
   ENTRY("-sph_bcoef", bcoef, SPH_PARAM_REAL, "Tait coefficient: B = bcoef rho0 g H / gamma (1)"),
@@ -48,6 +49,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->skin            = 0.2;
   par->list_skin       = 0.1;
   par->list_steps      = 20;
+  par->simd            = PETSC_TRUE;
   par->rho0            = 1000.0;
   par->gamma           = 7.0;
   par->bcoef           = 200.0;

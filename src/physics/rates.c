@@ -2,6 +2,7 @@
 #include "sph_rates.h"
 #include "sph_eos.h"
 #include "sph_pairloop.h"
+#include "sph_iact4.h"
 
 PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
 {
@@ -115,6 +116,18 @@ SPH_SUMS(InviscidMCHK, 0, 2, 1)
 SPH_SUMS(ViscousMCHK, 1, 2, 1)
 #undef SPH_SUMS
 
+#if SPH_HAVE_IACT4
+  #define SPH_SUMS4(NAME, VISC, DIFF) \
+    static void Sums4##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { sph_rates_listed4(cl, c->part, c->rate, &c->k, rc2, VISC, DIFF); }
+SPH_SUMS4(Inviscid, 0, 0)
+SPH_SUMS4(Viscous, 1, 0)
+SPH_SUMS4(InviscidMC, 0, 1)
+SPH_SUMS4(ViscousMC, 1, 1)
+SPH_SUMS4(InviscidMCH, 0, 2)
+SPH_SUMS4(ViscousMCH, 1, 2)
+  #undef SPH_SUMS4
+#endif
+
 typedef struct {
   const SPHPart *part;
   SPHRate       *sums; /* num in drho, den in mu: the rates are free until SPHComputeRates zeroes them */
@@ -142,9 +155,11 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
     S->Wcap = S->cap;
     PetscCall(PetscMalloc1(S->Wcap, &S->wall));
   }
-  for (PetscInt s = 0; s < cl->n; s++) {
+  rho = S->wall;
+  for (PetscInt s = 0; s < cl->n; s++) { /* fluid slots keep their density in the wall array */
     if (S->part[s].kind == SPH_KIND_FLUID) S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
     S->rate[s].drho = S->rate[s].mu = 0.0;
+    rho[s] = S->part[s].rho;
   }
   c.part = S->part;
   c.sums = S->rate;
@@ -153,19 +168,17 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
   c.f[1] = f[1];
   if (S->ordered) OrderedWall(cl, S, 4.0 * par->h * par->h, &c);
   else SumsWall(cl, 4.0 * par->h * par->h, &c);
-  rho = S->wall;
-  for (PetscInt q = 0; q < cl->nowned; q++) {
-    const PetscInt s = cl->slot[q];
-    rho[s] = S->part[s].kind == SPH_KIND_FLUID ? S->part[s].rho : sph_eos_density(sph_wall_pressure(S->rate[s].drho, S->rate[s].mu), par->rho0, par->B, par->gamma);
-  }
+  for (PetscInt c = 0; c < cl->gx * cl->gy; c++) /* each cell's boundary slots follow its fluid */
+    for (PetscInt s = cl->fend[c]; s < cl->start[c + 1]; s++)
+      if (cl->src[s] < cl->nowned) rho[s] = sph_eos_density(sph_wall_pressure(S->rate[s].drho, S->rate[s].mu), par->rho0, par->B, par->gamma);
   PetscFunctionReturn(0);
 }
 
 void SPHWallApply(SPHSlots *S, const CellList *cl)
 {
   const PetscReal *rho = S->wall;
-  for (PetscInt s = 0; s < cl->n; s++)
-    if (S->part[s].kind != SPH_KIND_FLUID) S->part[s].rho = rho[s];
+  for (PetscInt c = 0; c < cl->gx * cl->gy; c++)
+    for (PetscInt s = cl->fend[c]; s < cl->start[c + 1]; s++) S->part[s].rho = rho[s];
 }
 
 typedef struct {
@@ -237,6 +250,13 @@ void SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, Pets
   CellListForEachPair(cl, 4.0 * h * h, within, PairCount);
 }
 
+const char *SPHRatesLoop(const SPHParams *par)
+{
+  if (par->reproducible) return "ordered";
+  if (par->list_skin <= 0) return "cells";
+  return SPH_HAVE_IACT4 && par->simd && !par->kgc ? "vector4" : "listed";
+}
+
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
 {
   static void (*const sums[2][2][3])(const CellList *, PetscReal, RatesCtx *) = {
@@ -260,6 +280,13 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   c.rate = S->rate;
   c.L    = S->L;
   SPHIactConstsSet(par, f, &c.k);
+#if SPH_HAVE_IACT4
+  static void (*const sums4[2][3])(const CellList *, PetscReal, RatesCtx *) = {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH}, {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH}};
+  if (par->simd && cl->listed && !S->ordered && !par->kgc) {
+    sums4[visc][diff](cl, rc2, &c);
+    PetscFunctionReturn(0);
+  }
+#endif
   if (S->ordered) ordered[par->kgc ? 1 : 0][visc][diff](cl, S, rc2, &c);
   else sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
   PetscFunctionReturn(0);
