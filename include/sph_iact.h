@@ -86,10 +86,10 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
 /* One fluid-boundary pair of the wall extrapolation (Adami et al. 2012): adds to the boundary particle's sums
    num = sum_f W_bf (p_f + rho_f f.(r_b - r_f)) and den = sum_f W_bf; dx = x_b - x_f, f the body force per unit
    mass (a moving wall's own acceleration is left out). */
-static inline __attribute__((always_inline)) void sph_iact_wall(PetscReal h, const PetscReal f[2], const SPHPart *pf, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal *num, PetscReal *den)
+static inline __attribute__((always_inline)) void sph_iact_wall(PetscReal h, const PetscReal f[2], PetscReal pf, PetscReal rhof, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal *num, PetscReal *den)
 {
   const PetscReal W = sph_kernel_w(PetscSqrtReal(r2), h);
-  *num += W * (pf->p + pf->rho * (f[0] * dx + f[1] * dy));
+  *num += W * (pf + rhof * (f[0] * dx + f[1] * dy));
   *den += W;
 }
 

@@ -89,6 +89,10 @@ typedef struct {
   PetscInt  *pstart, *pj, pcap, pscap;
   PetscReal *xl;                  /* each owned particle's position when the pairs were listed */
   PetscInt   xlcap;
+  /* the wall pairs (CellListBuildWallPairs): owned boundary slot wslot[k] and its fluid partners
+     wj[wstart[k] .. wstart[k+1]), from its side only */
+  PetscBool  wlisted;
+  PetscInt   wn, *wslot, *wstart, *wj, wcap, wjcap;
 } CellList;
 
 /* Cells of the rank's box widened by radius (the halo's) on every side, as narrow as support (2h) allows: finer
@@ -102,6 +106,10 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
    than sqrt(rl2), by slot; rl2 beyond the support by a skin, so the list serves while no particle has moved half
    the skin. The cells must be at least sqrt(rl2) wide. */
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2);
+/* Every owned boundary slot with a fluid partner closer than sqrt(rl2), and those partners, in the order of the
+   cells' boundary-fluid loop (CellListForEachBoundaryFluidPair): for the wall extrapolation's sums, which only
+   boundary particles take. Serves as long as the pair list does. */
+PetscErrorCode CellListBuildWallPairs(CellList *cl, PetscReal rl2);
 /* The largest move of an owned particle (x interleaved, as for CellListBuild) since its pairs were listed. */
 PetscReal      CellListMaxMove(const CellList *cl, const PetscReal *x);
 /* New positions of the same owned particles and ghosts into their slots. The cells are then stale, but every pair

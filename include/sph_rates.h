@@ -10,6 +10,7 @@
 /* Per cell-list slot: what the sums read and what they accumulate. */
 typedef struct {
   PetscInt   cap, Lcap;
+  void      *mem;  /* part and rate in one allocation, part on a 64-byte boundary */
   SPHPart   *part;
   SPHRate   *rate;
   PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
@@ -27,6 +28,9 @@ PetscErrorCode SPHSlotsDestroy(SPHSlots *S);
    S->ordered its global id (the ghosts must carry SPH_FIELD_ORDER). With S->ordered every sum below is taken
    one-sided in ascending global id. */
 PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
+/* The same particles in the same slots (the pair list serves: CellListRefresh): only their velocity and density,
+   since mass, kind and id stay. */
+void           SPHSlotsRefresh(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
 /* Wall extrapolation (-sph_boundary_extrapolate): the density of every owned boundary slot from the pressure of
    the fluid around it (sph_iact_wall, its sums held in the slots' rates, which SPHComputeRates zeroes after), into
    S->wall, one value per slot (owned fluid slots keep theirs there); after the

@@ -127,7 +127,8 @@ static PetscReal Rand(PetscReal a, PetscReal b) { return a + (b - a) * rand() / 
 
 /* Every variant of the rates (viscosity, diffusion with and without the hydrostatic part, kernel gradient
    correction, boundary densities by continuity or extrapolated from the fluid) over random fluid, boundary and
-   moving particles, through halo, cell list and variant table, equals the one-sided sum of sph_iact_rates over all
+   moving particles, through halo, cell list and variant table, by the cells' loop, the pair list's and its vector
+   loop (sph_iact4.h, where built), equals the one-sided sum of sph_iact_rates over all
    other particles (with L and the wall densities from all-pairs sums). */
 START_TEST(rates_match_all_pairs)
 {
@@ -175,14 +176,16 @@ START_TEST(rates_match_all_pairs)
     if (all[i].kind == SPH_KIND_FLUID) continue;
     for (PetscInt j = 0; j < N; j++) {
       const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
-      if (all[j].kind == SPH_KIND_FLUID && r2 < rc * rc) sph_iact_wall(h, f, &all[j], dx, dy, r2, &num, &den);
+      if (all[j].kind == SPH_KIND_FLUID && r2 < rc * rc) sph_iact_wall(h, f, all[j].p, all[j].rho, dx, dy, r2, &num, &den);
     }
     wall[i].rho = sph_eos_density(sph_wall_pressure(num, den), par.rho0, par.B, par.gamma);
     wall[i].p   = sph_eos_pressure(wall[i].rho, par.rho0, par.B, par.gamma);
     sph_part_derive(&wall[i]);
   }
-  for (int variant = 0; variant < 24; variant++) {
-    const int      extrap = variant / 12;
+  for (int variant = 0; variant < 72; variant++) {
+    const int      extrap = (variant / 12) % 2, loop = variant / 24; /* the cells, the pair list, its vector loop */
+    if (variant == 24) ck_assert(CellListBuildPairs(&cl, PetscSqr(1.05 * rc)) == 0);
+    par.simd = loop == 2 ? PETSC_TRUE : PETSC_FALSE;
     const SPHPart *ref    = extrap ? wall : all;
     ck_assert(SPHSlotsGather(&S, &cl, &own, &halo.ghost) == 0);
     if (extrap) {
@@ -231,7 +234,7 @@ START_TEST(rates_match_all_pairs)
       if (!(PetscAbsReal(got->drho - want.drho) <= 1e-10 * gscale[0] && PetscAbsReal(got->ax - want.ax) <= 1e-10 * gscale[1] && PetscAbsReal(got->ay - want.ay) <= 1e-10 * gscale[2] && PetscAbsReal(got->mu - want.mu) <= 1e-12 * gscale[3])) nbad++;
       nchecked++;
     }
-    ck_assert_msg(AllTrue(nbad == 0), "variant visc %d diff %d kgc %d wall extrapolation %d: %" PetscInt_FMT " of %" PetscInt_FMT " particles differ from the all-pairs sum", visc, diff, kgc, extrap, nbad, nchecked);
+    ck_assert_msg(AllTrue(nbad == 0), "variant visc %d diff %d kgc %d wall extrapolation %d loop %s: %" PetscInt_FMT " of %" PetscInt_FMT " particles differ from the all-pairs sum", visc, diff, kgc, extrap, loop == 0 ? "cells" : (loop == 1 ? "listed" : "vector4"), nbad, nchecked);
     ck_assert_msg(AllTrue(gscale[1] > 0 && gscale[0] > 0 && !PetscIsInfOrNanReal(gscale[0] + gscale[1] + gscale[2] + gscale[3])), "the sums were all zero or not finite");
   }
   free(wall);

@@ -166,9 +166,13 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
     sim->nreused++;
   } else {
     PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
-    if (sim->par.list_skin > 0 && !sim->par.reproducible) PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+    if (sim->par.list_skin > 0 && !sim->par.reproducible) {
+      PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+      if (sim->par.boundary_extrapolate) PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+    }
   }
-  PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
+  if (reuse) SPHSlotsRefresh(&sim->slots, &sim->cl, &P, &sim->halo.ghost);
+  else PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCall(PetscLogEventBegin(SimLogEvents.rates, 0, 0, 0, 0));

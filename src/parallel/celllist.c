@@ -28,6 +28,8 @@ PetscErrorCode CellListDestroy(CellList *cl)
   PetscCall(PetscFree(cl->pstart));
   PetscCall(PetscFree(cl->pj));
   PetscCall(PetscFree(cl->xl));
+  PetscCall(PetscFree2(cl->wslot, cl->wstart));
+  PetscCall(PetscFree(cl->wj));
   PetscFunctionReturn(0);
 }
 
@@ -55,7 +57,7 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
   PetscCall(Reserve(cl, ntot));
   cl->n      = ntot;
   cl->nowned = n;
-  cl->listed = PETSC_FALSE;
+  cl->listed = cl->wlisted = PETSC_FALSE;
   for (PetscInt c = 0; c <= ncell; c++) cl->start[c] = 0;
   for (PetscInt c = 0; c < ncell; c++) {
     cl->fend[c]  = 0;
@@ -103,17 +105,17 @@ PetscInt CellListStencilMax(const CellList *cl)
   return best;
 }
 
-/* Room for cap partners, the first np kept. */
-static PetscErrorCode GrowPairs(CellList *cl, PetscInt np, PetscInt cap)
+/* Room for cap entries in *a, its first keep kept. */
+static PetscErrorCode GrowIndices(PetscInt **a, PetscInt *acap, PetscInt keep, PetscInt cap)
 {
   PetscInt *n;
 
   PetscFunctionBeginUser;
-  cl->pcap = cap;
-  PetscCall(PetscMalloc1(cl->pcap, &n));
-  PetscCall(PetscArraycpy(n, cl->pj, np));
-  PetscCall(PetscFree(cl->pj));
-  cl->pj = n;
+  *acap = cap;
+  PetscCall(PetscMalloc1(cap, &n));
+  PetscCall(PetscArraycpy(n, *a, keep));
+  PetscCall(PetscFree(*a));
+  *a = n;
   PetscFunctionReturn(0);
 }
 
@@ -146,7 +148,7 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
           const PetscInt d = di + gx * dj;
           if (!cl->owned[c] && !cl->owned[d]) continue;
           const PetscInt jend = fi ? start[d + 1] : fend[d];
-          if (np + (jend - start[d]) > cl->pcap) PetscCall(GrowPairs(cl, np, 2 * cl->pcap + (jend - start[d]) + 16 * cl->n)); /* room for this whole cell's worth */
+          if (np + (jend - start[d]) > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, 2 * cl->pcap + (jend - start[d]) + 16 * cl->n)); /* room for this whole cell's worth */
           for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
             if (!oi && src[j] >= nowned) continue;
             const PetscReal dx = xi - x[j], dy = yi - y[j];
@@ -156,7 +158,7 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
       }
     }
   }
-  if (np + 4 > cl->pcap) PetscCall(GrowPairs(cl, np, np + 4));
+  if (np + 4 > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, np + 4));
   for (PetscInt k = np; k < np + 4; k++) cl->pj[k] = 0; /* a vector loop reads four partners at a time */
   cl->pstart[cl->n] = np;
   cl->listed        = PETSC_TRUE;
@@ -169,6 +171,53 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
     cl->xl[2 * q]     = cl->x[cl->slot[q]];
     cl->xl[2 * q + 1] = cl->y[cl->slot[q]];
   }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CellListBuildWallPairs(CellList *cl, PetscReal rl2)
+{
+  const PetscInt   gx = cl->gx, gy = cl->gy;
+  const PetscInt  *start = cl->start, *fend = cl->fend;
+  const PetscReal *x = cl->x, *y = cl->y;
+  PetscInt         nb = 0, np = 0;
+
+  PetscFunctionBeginUser;
+  for (PetscInt c = 0; c < gx * gy; c++)
+    if (cl->owned[c]) nb += start[c + 1] - fend[c];
+  if (nb + 1 > cl->wcap) {
+    PetscCall(PetscFree2(cl->wslot, cl->wstart));
+    cl->wcap = ParticleCapacity(cl->wcap, nb + 1);
+    PetscCall(PetscMalloc2(cl->wcap, &cl->wslot, cl->wcap, &cl->wstart));
+  }
+  cl->wn = 0;
+  for (PetscInt cj = 0; cj < gy; cj++) {
+    for (PetscInt ci = 0; ci < gx; ci++) {
+      const PetscInt c = ci + gx * cj;
+      if (!cl->owned[c]) continue;
+      for (PetscInt i = fend[c]; i < start[c + 1]; i++) {
+        const PetscReal xi = x[i], yi = y[i];
+        const PetscInt  np0 = np;
+        if (cl->src[i] >= cl->nowned) continue;
+        for (PetscInt dj = PetscMax(cj - 1, 0); dj <= PetscMin(cj + 1, gy - 1); dj++) {
+          for (PetscInt di = PetscMax(ci - 1, 0); di <= PetscMin(ci + 1, gx - 1); di++) {
+            const PetscInt d = di + gx * dj;
+            if (np + (fend[d] - start[d]) > cl->wjcap) PetscCall(GrowIndices(&cl->wj, &cl->wjcap, np, 2 * cl->wjcap + (fend[d] - start[d]) + 64)); /* room for this cell's fluid */
+            for (PetscInt j = start[d]; j < fend[d]; j++) {
+              const PetscReal dx = xi - x[j], dy = yi - y[j];
+              if (dx * dx + dy * dy < rl2) cl->wj[np++] = j;
+            }
+          }
+        }
+        if (np > np0) {
+          cl->wslot[cl->wn]  = i;
+          cl->wstart[cl->wn] = np0;
+          cl->wn++;
+        }
+      }
+    }
+  }
+  cl->wstart[cl->wn] = np;
+  cl->wlisted        = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 

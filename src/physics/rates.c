@@ -7,7 +7,7 @@
 PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFree2(S->part, S->rate));
+  PetscCall(PetscFree(S->mem));
   PetscCall(PetscFree(S->L));
   PetscCall(PetscFree(S->wall));
   PetscCall(PetscFree(S->gid));
@@ -29,14 +29,25 @@ static PetscErrorCode ReserveOrdered(SPHSlots *S, const CellList *cl)
   PetscFunctionReturn(0);
 }
 
+/* What changes from one evaluation to the next: particle k of P into slot a. */
+static inline void SlotMoving(SPHPart *a, const ParticleView *P, PetscInt k)
+{
+  a->vx  = P->v[2 * k];
+  a->vy  = P->v[2 * k + 1];
+  a->rho = P->rho[k];
+}
+
 PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost)
 {
   PetscFunctionBeginUser;
   if (cl->n > S->cap) { /* grown only when the counts grow */
-    PetscCall(PetscFree2(S->part, S->rate));
+    PetscCall(PetscFree(S->mem));
     PetscCall(PetscFree(S->gid));
     S->cap = cl->cap;
-    PetscCall(PetscMalloc2(S->cap, &S->part, S->cap, &S->rate));
+    /* records on cache lines (PETSc aligns to 16 bytes), so that the vector loop's loads never straddle two */
+    PetscCall(PetscMalloc((size_t)S->cap * (sizeof(SPHPart) + sizeof(SPHRate)) + 64, &S->mem));
+    S->part = (SPHPart *)(((uintptr_t)S->mem + 63) & ~(uintptr_t)63);
+    S->rate = (SPHRate *)(S->part + S->cap);
     if (S->ordered) PetscCall(PetscMalloc1(S->cap, &S->gid));
   }
   if (S->ordered) {
@@ -51,15 +62,20 @@ PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleVie
     const PetscInt      q = cl->src[s];
     const ParticleView *P = q < cl->nowned ? own : ghost;
     const PetscInt      k = q < cl->nowned ? q : q - cl->nowned;
-    SPHPart            *a = &S->part[s];
-    a->vx   = P->v[2 * k];
-    a->vy   = P->v[2 * k + 1];
-    a->rho  = P->rho[k];
-    a->p    = 0.0;
-    a->m    = P->m[k];
-    a->kind = P->kind[k];
+    SlotMoving(&S->part[s], P, k);
+    S->part[s].p    = 0.0;
+    S->part[s].m    = P->m[k];
+    S->part[s].kind = P->kind[k];
   }
   PetscFunctionReturn(0);
+}
+
+void SPHSlotsRefresh(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost)
+{
+  for (PetscInt s = 0; s < cl->n; s++) {
+    const PetscInt q = cl->src[s];
+    SlotMoving(&S->part[s], q < cl->nowned ? own : ghost, q < cl->nowned ? q : q - cl->nowned);
+  }
 }
 
 void SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k)
@@ -138,7 +154,7 @@ typedef struct {
 static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
 {
   WallCtx *c = (WallCtx *)ctx;
-  sph_iact_wall(c->h, c->f, &c->part[j], dx, dy, r2, &c->sums[i].drho, &c->sums[i].mu);
+  sph_iact_wall(c->h, c->f, c->part[j].p, c->part[j].rho, dx, dy, r2, &c->sums[i].drho, &c->sums[i].mu);
 }
 
 static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachBoundaryFluidPair(cl, rc2, c, PairWall); }
@@ -153,9 +169,26 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
   if (S->Wcap < S->cap) {
     PetscCall(PetscFree(S->wall));
     S->Wcap = S->cap;
-    PetscCall(PetscMalloc1(S->Wcap, &S->wall));
+    PetscCall(PetscCalloc1(S->Wcap, &S->wall));
   }
   rho = S->wall;
+  if (cl->wlisted && !S->ordered) { /* the wall pairs' list: each fluid partner's pressure as the cells' loop has it */
+    const PetscReal rc2 = 4.0 * par->h * par->h, dry = sph_eos_density(sph_wall_pressure(0.0, 0.0), par->rho0, par->B, par->gamma);
+    for (PetscInt c = 0; c < cl->gx * cl->gy; c++) /* boundary slots without fluid around them */
+      for (PetscInt s = cl->fend[c]; s < cl->start[c + 1]; s++)
+        if (cl->src[s] < cl->nowned) rho[s] = dry;
+    for (PetscInt k = 0; k < cl->wn; k++) {
+      const PetscInt s = cl->wslot[k];
+      PetscReal      num = 0, den = 0;
+      for (PetscInt t = cl->wstart[k]; t < cl->wstart[k + 1]; t++) {
+        const PetscInt  j = cl->wj[t];
+        const PetscReal dx = cl->x[s] - cl->x[j], dy = cl->y[s] - cl->y[j], r2 = dx * dx + dy * dy;
+        if (r2 < rc2) sph_iact_wall(par->h, f, sph_eos_pressure(S->part[j].rho, par->rho0, par->B, par->gamma), S->part[j].rho, dx, dy, r2, &num, &den);
+      }
+      rho[s] = sph_eos_density(sph_wall_pressure(num, den), par->rho0, par->B, par->gamma);
+    }
+    PetscFunctionReturn(0);
+  }
   for (PetscInt s = 0; s < cl->n; s++) { /* fluid slots keep their density in the wall array */
     if (S->part[s].kind == SPH_KIND_FLUID) S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
     S->rate[s].drho = S->rate[s].mu = 0.0;
