@@ -1,5 +1,9 @@
 /* Rank-local cell list: a counting sort of owned plus ghost particles over the owned cells and one ring. */
 #include "sph_parallel.h"
+#if defined(__AVX2__) && !defined(PETSC_USE_64BIT_INDICES)
+  #define SPH_LIST4 1
+  #include <immintrin.h>
+#endif
 
 PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal support, CellList *cl)
 {
@@ -39,7 +43,11 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
   if (n <= cl->cap) PetscFunctionReturn(0);
   PetscCall(PetscFree4(cl->src, cl->slot, cl->x, cl->y));
   cl->cap = ParticleCapacity(cl->cap, n);
-  PetscCall(PetscMalloc4(cl->cap, &cl->src, cl->cap, &cl->slot, cl->cap, &cl->x, cl->cap, &cl->y));
+  /* src, x and y four entries longer: CellListBuildPairs reads four slots at a time */
+  PetscCall(PetscMalloc4(cl->cap + 4, &cl->src, cl->cap, &cl->slot, cl->cap + 4, &cl->x, cl->cap + 4, &cl->y));
+  PetscCall(PetscArrayzero(cl->src + cl->cap, 4));
+  PetscCall(PetscArrayzero(cl->x + cl->cap, 4));
+  PetscCall(PetscArrayzero(cl->y + cl->cap, 4));
   PetscFunctionReturn(0);
 }
 
@@ -119,6 +127,39 @@ static PetscErrorCode GrowIndices(PetscInt **a, PetscInt *acap, PetscInt keep, P
   PetscFunctionReturn(0);
 }
 
+/* Appends to the pair list at np the slots j in [j0, j1) closer to (xi, yi) than sqrt(rl2), owned or with an
+   owned i (oi), in ascending order; returns the new np. Writes up to four entries beyond the kept ones. */
+static inline PetscInt ListNear(CellList *cl, PetscReal xi, PetscReal yi, int oi, PetscInt j0, PetscInt j1, PetscReal rl2, PetscInt np)
+{
+  const PetscReal *x = cl->x, *y = cl->y;
+  const PetscInt  *src = cl->src, nowned = cl->nowned;
+  PetscInt        *pj = cl->pj;
+#if defined(SPH_LIST4)
+  /* four candidates at a time, the kept ones packed by a table of lane orders (x, y and src are padded) */
+  static const int perm[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0}, {1, 2, 0, 0}, {0, 1, 2, 0},
+                                  {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0}, {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+  const __m256d X = _mm256_set1_pd(xi), Y = _mm256_set1_pd(yi), R = _mm256_set1_pd(rl2);
+  const __m128i own = _mm_set1_epi32(nowned), step = _mm_setr_epi32(0, 1, 2, 3);
+  for (PetscInt j = j0; j < j1; j += 4) {
+    const __m256d dx = _mm256_sub_pd(X, _mm256_loadu_pd(x + j)), dy = _mm256_sub_pd(Y, _mm256_loadu_pd(y + j));
+    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    int           keep = _mm256_movemask_pd(_mm256_cmp_pd(d2, R, _CMP_LT_OQ));
+    if (!oi) keep &= _mm_movemask_ps(_mm_castsi128_ps(_mm_cmplt_epi32(_mm_loadu_si128((const __m128i *)(src + j)), own)));
+    if (j1 - j < 4) keep &= (1 << (j1 - j)) - 1;
+    const __m128i J = _mm_add_epi32(_mm_set1_epi32((int)j), step);
+    _mm_storeu_si128((__m128i *)(pj + np), _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(J), _mm_loadu_si128((const __m128i *)perm[keep]))));
+    np += __builtin_popcount((unsigned)keep);
+  }
+#else
+  for (PetscInt j = j0; j < j1; j++) { /* written always, kept when near: no branch */
+    const PetscReal dx = xi - x[j], dy = yi - y[j];
+    pj[np] = j;
+    np += (dx * dx + dy * dy < rl2) & (oi | (src[j] < nowned));
+  }
+#endif
+  return np;
+}
+
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
 {
   /* half stencil as in CellListForEachPair, but i outermost so that each slot's partners are contiguous */
@@ -148,12 +189,8 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
           const PetscInt d = di + gx * dj;
           if (!cl->owned[c] && !cl->owned[d]) continue;
           const PetscInt jend = fi ? start[d + 1] : fend[d];
-          if (np + (jend - start[d]) > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, 2 * cl->pcap + (jend - start[d]) + 16 * cl->n)); /* room for this whole cell's worth */
-          for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
-            if (!oi && src[j] >= nowned) continue;
-            const PetscReal dx = xi - x[j], dy = yi - y[j];
-            if (dx * dx + dy * dy < rl2) cl->pj[np++] = j;
-          }
+          if (np + (jend - start[d]) + 4 > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, 2 * cl->pcap + (jend - start[d]) + 16 * cl->n)); /* room for this whole cell's worth */
+          np = ListNear(cl, xi, yi, oi, o == 0 ? i + 1 : start[d], jend, rl2, np);
         }
       }
     }
