@@ -32,8 +32,9 @@ PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleVie
    since mass, kind and id stay. */
 void           SPHSlotsRefresh(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
 /* Wall extrapolation (-sph_boundary_extrapolate): the density of every owned boundary slot from the pressure of
-   the fluid around it (sph_iact_wall, its sums held in the slots' rates, which SPHComputeRates zeroes after), into
-   S->wall, one value per slot (owned fluid slots keep theirs there); after the
+   the fluid around it (sph_iact_wall: over the wall pairs' list where CellListBuildWallPairs made one, else over
+   the cells with its sums held in the slots' rates, which SPHComputeRates zeroes after), into S->wall at each
+   owned boundary slot (its other entries are not read); after the
    ghosts' values come from their owners (HaloUpdateSlots, 1 value), SPHWallApply sets them in every boundary slot. */
 PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);
 void           SPHWallApply(SPHSlots *S, const CellList *cl);

@@ -189,10 +189,9 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
     }
     PetscFunctionReturn(0);
   }
-  for (PetscInt s = 0; s < cl->n; s++) { /* fluid slots keep their density in the wall array */
+  for (PetscInt s = 0; s < cl->n; s++) {
     if (S->part[s].kind == SPH_KIND_FLUID) S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
     S->rate[s].drho = S->rate[s].mu = 0.0;
-    rho[s] = S->part[s].rho;
   }
   c.part = S->part;
   c.sums = S->rate;
