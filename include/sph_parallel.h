@@ -106,7 +106,7 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
    than sqrt(rl2), by slot; rl2 beyond the support by a skin, so the list serves while no particle has moved half
    the skin. The cells must be at least sqrt(rl2) wide. */
 PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2);
-/* Every owned boundary slot with a fluid partner closer than sqrt(rl2), and those partners, in the order of the
+/* Every owned boundary slot and its fluid partners closer than sqrt(rl2) (maybe none), in the order of the
    cells' boundary-fluid loop (CellListForEachBoundaryFluidPair): for the wall extrapolation's sums, which only
    boundary particles take. Serves as long as the pair list does. */
 PetscErrorCode CellListBuildWallPairs(CellList *cl, PetscReal rl2);

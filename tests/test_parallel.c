@@ -128,7 +128,8 @@ static PetscReal Rand(PetscReal a, PetscReal b) { return a + (b - a) * rand() / 
 /* Every variant of the rates (viscosity, diffusion with and without the hydrostatic part, kernel gradient
    correction, boundary densities by continuity or extrapolated from the fluid) over random fluid, boundary and
    moving particles, through halo, cell list and variant table, by the cells' loop, the pair list's and its vector
-   loop (sph_iact4.h, where built), equals the one-sided sum of sph_iact_rates over all
+   loop (sph_iact4.h, where built), the latter two with the wall extrapolation over its own pair list, equals the
+   one-sided sum of sph_iact_rates over all
    other particles (with L and the wall densities from all-pairs sums). */
 START_TEST(rates_match_all_pairs)
 {
@@ -184,7 +185,10 @@ START_TEST(rates_match_all_pairs)
   }
   for (int variant = 0; variant < 72; variant++) {
     const int      extrap = (variant / 12) % 2, loop = variant / 24; /* the cells, the pair list, its vector loop */
-    if (variant == 24) ck_assert(CellListBuildPairs(&cl, PetscSqr(1.05 * rc)) == 0);
+    if (variant == 24) { /* the pair list, and the wall pairs' list the extrapolation then runs over */
+      ck_assert(CellListBuildPairs(&cl, PetscSqr(1.05 * rc)) == 0);
+      ck_assert(CellListBuildWallPairs(&cl, PetscSqr(1.05 * rc)) == 0);
+    }
     par.simd = loop == 2 ? PETSC_TRUE : PETSC_FALSE;
     const SPHPart *ref    = extrap ? wall : all;
     ck_assert(SPHSlotsGather(&S, &cl, &own, &halo.ghost) == 0);

@@ -245,11 +245,9 @@ PetscErrorCode CellListBuildWallPairs(CellList *cl, PetscReal rl2)
             }
           }
         }
-        if (np > np0) {
-          cl->wslot[cl->wn]  = i;
-          cl->wstart[cl->wn] = np0;
-          cl->wn++;
-        }
+        cl->wslot[cl->wn]  = i;
+        cl->wstart[cl->wn] = np0;
+        cl->wn++;
       }
     }
   }

@@ -174,9 +174,6 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
   rho = S->wall;
   if (cl->wlisted && !S->ordered) { /* the wall pairs' list: each fluid partner's pressure as the cells' loop has it */
     const PetscReal rc2 = 4.0 * par->h * par->h, dry = sph_eos_density(sph_wall_pressure(0.0, 0.0), par->rho0, par->B, par->gamma);
-    for (PetscInt c = 0; c < cl->gx * cl->gy; c++) /* boundary slots without fluid around them */
-      for (PetscInt s = cl->fend[c]; s < cl->start[c + 1]; s++)
-        if (cl->src[s] < cl->nowned) rho[s] = dry;
     for (PetscInt k = 0; k < cl->wn; k++) {
       const PetscInt s = cl->wslot[k];
       PetscReal      num = 0, den = 0;
@@ -185,7 +182,7 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
         const PetscReal dx = cl->x[s] - cl->x[j], dy = cl->y[s] - cl->y[j], r2 = dx * dx + dy * dy;
         if (r2 < rc2) sph_iact_wall(par->h, f, sph_eos_pressure(S->part[j].rho, par->rho0, par->B, par->gamma), S->part[j].rho, dx, dy, r2, &num, &den);
       }
-      rho[s] = sph_eos_density(sph_wall_pressure(num, den), par->rho0, par->B, par->gamma);
+      rho[s] = cl->wstart[k + 1] > cl->wstart[k] ? sph_eos_density(sph_wall_pressure(num, den), par->rho0, par->B, par->gamma) : dry; /* dry: no root */
     }
     PetscFunctionReturn(0);
   }
