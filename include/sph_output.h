@@ -31,6 +31,7 @@ typedef struct {
      within 2h and of the owned particles (the load imbalance) */
   PetscInt64     candidates, within;
   PetscReal      imbalance_pairs, imbalance_particles;
+  PetscReal      imbalance_work_run; /* the largest rank's work over the mean, summed over the steps (ParticleWorks) */
   PetscInt64     ghosts, ghosts_max;  /* ghost copies received, all ranks and the largest rank */
   PetscInt       ghost_record;        /* bytes per ghost in the halo messages */
   PetscInt       list_reuses;         /* evaluations that reused the last pair list, ghosts and slots */

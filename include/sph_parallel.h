@@ -31,6 +31,10 @@ PetscMPIInt    DecompOwner(const Decomp *dec, PetscReal x, PetscReal y);
 
 /* Relative cost of a particle in the sums, for the cuts: pairs of two boundary particles are never visited. */
 static inline PetscReal ParticleWork(PetscInt kind) { return kind == SPH_KIND_FLUID ? 1.0 : 0.25; }
+/* Relative cost of a listed pair (its sums in both evaluations of a step and its share of listing) against a fluid
+   particle's other work (cells, slots, halo, integration): measured on the 9 k dam break at 1 rank, where listed
+   pairs took 0.5 and the per-particle passes 1.4 of a unit of the profile per pair and per particle. */
+#define ListedPairWork 0.35
 
 /* floor(s) clamped to [0, n): the one cell-index rule of the decomposition, the work histogram and the cell list.
    Clamping in floating point first avoids an overflowing cast; NaN goes to cell 0. */

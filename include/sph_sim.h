@@ -42,10 +42,14 @@ typedef struct Sim {
   PetscInt    nremoved;           /* fluid particles that left an open tank over its walls, all ranks */
   PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
   PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
+  PetscBool   built;              /* ghosts, cells, slots and pairs were just built at the current positions (to
+                                     measure the work after a migration): the next evaluation takes them */
   PetscInt    nreused;            /* evaluations that reused the pair list, ghosts and slots of the one before */
   PetscInt    list_age;           /* steps that began on the pair list since it was listed */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
+  PetscReal   work;               /* this rank's work per evaluation on its last neighbours (RankWork) */
+  PetscReal   work_sum, work_max_sum; /* this rank's and the largest rank's work summed over the steps of this run */
   CheckpointOptions ckpt;         /* -checkpoint_*, -restart */
   RunCounters run;                /* the run loop's output counters, carried by checkpoints */
 } Sim;
@@ -75,6 +79,9 @@ PetscErrorCode SimPlan(Sim *sim);
 /* Cuts the domain where the work of the particles as they are now balances (more than one rank) and hands every
    particle to its owner, wherever it is (collective; a restart at another rank count). */
 PetscErrorCode SimRedistribute(Sim *sim);
+/* At several ranks with -sph_rebalance and a pair list, the laid particles cut anew where the work of their pairs
+   balances (the first cuts balance particle counts, which the sums' pairs do not follow at surfaces and walls). */
+PetscErrorCode SimBalanceLaid(Sim *sim);
 /* The failure as a message naming step, time, particle, position and cause, with what to change. */
 PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */

@@ -15,7 +15,8 @@ For each run: fluid particle-steps per second (solver wall time, set-up excluded
 a rank (measured by the same binary on a 1-step run of 200 particles), the share of the time loop each phase takes
 (-log_view events SPHMigrate, SPHHalo, SPHCellList, SPHRates, SPHIntegrate, SPHOutput, max over ranks), halo
 messages and bytes per step (-log_view, SPHHalo and SPHRates events: the ghost exchange and the slot updates), the
-load imbalance (max/mean over the ranks of the pairs within 2h and of the owned particles, at the last step) and the
+load imbalance (max/mean over the ranks of the pairs within 2h and of the owned particles, at the last step, and of
+the work of particles and listed pairs summed over the steps: what the cuts balance, and what a run loses to it) and the
 candidate pairs the loop tests per pair within 2h (summary.json). Prints a table, writes OUT/throughput.csv.
 
   scripts/bench_throughput.py [--cases small,large] [--ranks 1,2,4] [--steps 400] [--bin build/sphwave]
@@ -129,6 +130,7 @@ for case in a.cases.split(','):
                    candidates_per_pair=s.get('candidates_per_pair', float('nan')),
                    imbalance_pairs=s.get('imbalance_pairs_max_over_mean', float('nan')),
                    imbalance_particles=s.get('imbalance_particles_max_over_mean', float('nan')),
+                   imbalance_work_run=s.get('imbalance_work_over_run', float('nan')),
                    ghosts_per_rank=s.get('ghosts', 0) / np_, ghosts_max_rank=s.get('ghosts_max_rank', 0),
                    ghost_record_bytes=s.get('ghost_record_bytes', 0),
                    halo_messages_per_step=sum(ev.get(e, {}).get('mess', 0) for e in ('SPHHalo', 'SPHRates')) / steps,
@@ -141,17 +143,18 @@ for case in a.cases.split(','):
               f'{s["wall_seconds"]:.1f} s, speed-up {row["speedup"]:.2f}', flush=True)
 
 print(f'\n{"case":6s} {"np":>2s} {"fluid":>7s} {"steps":>6s} {"wall s":>7s} {"M/s":>6s} {"M/s/rk":>6s} {"speedup":>7s} '
-      f'{"MB max":>6s} {"B/part":>6s} {"cand/pr":>7s} {"imb":>5s} {"ghosts":>7s} {"msg/st":>6s} {"kB/st":>7s} '
+      f'{"MB max":>6s} {"B/part":>6s} {"cand/pr":>7s} {"imb":>5s} {"imbrun":>6s} {"ghosts":>7s} {"msg/st":>6s} {"kB/st":>7s} '
       + ' '.join(f'{e[3:].lower()[:7]:>7s}' for e in PHASES) + f' {"front%":>6s}')
 for r in rows:
     print(f'{r["case"]:6s} {r["ranks"]:2d} {r["fluid_particles"]:7d} {r["steps"]:6d} {r["wall_s"]:7.1f} '
           f'{r["fluid_particle_steps_per_s"] / 1e6:6.3f} {r["per_rank"] / 1e6:6.3f} {r["speedup"]:7.2f} '
           f'{r["peak_rss_MB_largest_rank"]:6.1f} {r["bytes_per_particle"]:6.0f} {r["candidates_per_pair"]:7.3f} '
-          f'{r["imbalance_pairs"]:5.2f} {r["ghosts_per_rank"]:7.0f} {r["halo_messages_per_step"]:6.1f} {r["halo_kB_per_step"]:7.1f} '
+          f'{r["imbalance_pairs"]:5.2f} {r["imbalance_work_run"]:6.3f} {r["ghosts_per_rank"]:7.0f} {r["halo_messages_per_step"]:6.1f} {r["halo_kB_per_step"]:7.1f} '
           + ' '.join(f'{100 * r["share_" + e[3:].lower()]:6.1f}%' for e in PHASES) + f' {r["front_error_pct"]:6.1f}')
 csv = os.path.join(a.out, 'throughput.csv')
 sphout.write_rows(csv, rows)
-print(f'\nshares: of the time loop (max over ranks); imb: max/mean of pairs within 2h over the ranks; ghosts: received '
+print(f'\nshares: of the time loop (max over ranks); imb: max/mean of pairs within 2h over the ranks '
+      f'(last step); imbrun: max/mean of the work over the ranks, summed over the steps; ghosts: received '
       f'per rank (mean) at the last step; msg/st, kB/st: '
       f'halo and slot-update messages and bytes per step, all ranks; front%: small case, mean Z/Z_MM - 1 for '
       f'1 <= T <= 2.5\nwrote {csv}')

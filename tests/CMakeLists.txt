@@ -230,20 +230,26 @@ add_test(NAME stress_overtop_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/che
 set_tests_properties(stress_overtop_np2 PROPERTIES PROCESSORS 2 LABELS "stress;quick" FIXTURES_SETUP ovtop TIMEOUT 300)
 set_tests_properties(stress_overtop_check PROPERTIES LABELS "stress;quick" FIXTURES_REQUIRED ovtop TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
-# Dynamic load balance: a dam break at 4 ranks with the cuts of t = 0 and with new cuts (-sph_rebalance)
+# Dynamic load balance: a dam break at 4 ranks with the first cuts kept (-sph_rebalance 0) and with new cuts on the
+# work of particles and pairs (the default); the check also stops the balanced run past its checkpoint at 0.25 s and
+# restarts it: it must end as the run never stopped, bit for bit, through the new cuts made after the restart
+set(REBALANCE_OPTS -options_file ${CMAKE_SOURCE_DIR}/input/dambreak.opts -sph_dx 0.005 -sph_tfinal 0.5 -output_interval 0
+    -checkpoint_interval 0.25 -quiet)
 foreach(rb fixed balanced)
   if(rb STREQUAL "fixed")
     set(rbopt 0)
   else()
-    set(rbopt 1.2)
+    set(rbopt 1.05)
   endif()
   add_test(NAME rebalance_${rb}_np4 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
-           ${MPIEXEC_EXECUTABLE} -n 4 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/dambreak.opts
-           -sph_dx 0.005 -sph_tfinal 0.5 -output_interval 0 -sph_rebalance ${rbopt} -output_dir ${RUNDIR}/rebalance_${rb} -quiet)
+           ${MPIEXEC_EXECUTABLE} -n 4 --oversubscribe ${SPHWAVE} ${REBALANCE_OPTS} -sph_rebalance ${rbopt}
+           -output_dir ${RUNDIR}/rebalance_${rb})
   set_tests_properties(rebalance_${rb}_np4 PROPERTIES PROCESSORS 2 LABELS "quick" FIXTURES_SETUP rebalance TIMEOUT 300)
 endforeach()
-add_test(NAME rebalance_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_rebalance.py ${RUNDIR}/rebalance_fixed ${RUNDIR}/rebalance_balanced)
-set_tests_properties(rebalance_check PROPERTIES LABELS "quick" FIXTURES_REQUIRED rebalance TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+add_test(NAME rebalance_check COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_rebalance.py
+         ${RUNDIR}/rebalance_fixed ${RUNDIR}/rebalance_balanced --restart ${SPHWAVE} ${MPIEXEC_EXECUTABLE} ${RUNDIR}/rebalance_restart
+         -- ${REBALANCE_OPTS} -sph_rebalance 1.05)
+set_tests_properties(rebalance_check PROPERTIES PROCESSORS 2 LABELS "quick" FIXTURES_REQUIRED rebalance TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Free sloshing of the first mode: the period within 2 % of linear theory (0.4 m x 0.2 m deep, h/dx 20)
 add_test(NAME slosh_free_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}

@@ -63,6 +63,11 @@ static PetscErrorCode WorkStats(Sim *sim, RunSummary *sum)
   sum->within              = tot[1];
   sum->imbalance_pairs     = tot[1] > 0 ? (PetscReal)mx[1] * sim->size / (PetscReal)tot[1] : 1.0;
   sum->imbalance_particles = tot[2] > 0 ? (PetscReal)mx[2] * sim->size / (PetscReal)tot[2] : 1.0;
+  {
+    PetscReal wsum;
+    PetscCallMPI(MPI_Allreduce(&sim->work_sum, &wsum, 1, MPIU_REAL, MPI_SUM, sim->comm));
+    sum->imbalance_work_run = wsum > 0 ? sim->work_max_sum * sim->size / wsum : 1.0;
+  }
   PetscFunctionReturn(0);
 }
 
@@ -150,7 +155,7 @@ PetscErrorCode SimRun(Sim *sim)
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){.scene = sim->scene.name, .ranks = sim->size, .nfluid = sim->mig.inv.nfluid, .nbound = sim->mig.inv.nbound, .steps = sim->step, .migrations = sim->mig.count, .rebalances = sim->nrebalance, .restarts = sim->run.restarts, .stopped = stopped[0] ? stopped : NULL, .t = sim->t, .wall = sim->run.wall + tnow - t0, .cells = {sim->dec.M, sim->dec.N}, .rank_grid = {sim->dec.pm, sim->dec.pn}, .imbalance_pairs = 1, .imbalance_particles = 1, .list_reuses = sim->nreused, .pair_sums = SPHRatesLoop(&sim->par)};
+  sum = (RunSummary){.scene = sim->scene.name, .ranks = sim->size, .nfluid = sim->mig.inv.nfluid, .nbound = sim->mig.inv.nbound, .steps = sim->step, .migrations = sim->mig.count, .rebalances = sim->nrebalance, .restarts = sim->run.restarts, .stopped = stopped[0] ? stopped : NULL, .t = sim->t, .wall = sim->run.wall + tnow - t0, .cells = {sim->dec.M, sim->dec.N}, .rank_grid = {sim->dec.pm, sim->dec.pn}, .imbalance_pairs = 1, .imbalance_particles = 1, .imbalance_work_run = 1, .list_reuses = sim->nreused, .pair_sums = SPHRatesLoop(&sim->par)};
   PetscCall(WorkStats(sim, &sum));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
     char      msg[1024];

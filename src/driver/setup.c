@@ -174,6 +174,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   sim->run.next_ckpt = sim->ckpt.interval;
   sim->run.runup_max = -PETSC_MAX_REAL;
   if (sim->ckpt.restart[0]) PetscCall(CheckpointRead(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
+  else PetscCall(SimBalanceLaid(sim));
   *simp = sim;
   PetscFunctionReturn(0);
 }

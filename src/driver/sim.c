@@ -24,38 +24,104 @@ PetscErrorCode SimRegisterEvents(void)
   PetscFunctionReturn(0);
 }
 
-/* max/mean over the ranks of the work of their owned particles (collective). */
-static PetscErrorCode Imbalance(Sim *sim, PetscReal *imb)
+/* Ghosts, cells, slots and (unless -sph_list_skin 0 or -sph_reproducible) the pair lists of the particles P, from
+   scratch. */
+static PetscErrorCode BuildNeighbours(Sim *sim, ParticleView *P)
 {
-  ParticleView P;
-  PetscReal    w = 0, wmax, wsum;
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
+  PetscCall(HaloExchange(&sim->halo, &sim->dec, P));
+  PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
+  PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
+  PetscCall(CellListBuild(&sim->cl, P->n, P->x, P->kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
+  if (sim->par.list_skin > 0 && !sim->par.reproducible) {
+    PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+    if (sim->par.boundary_extrapolate) PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+  }
+  PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, P, &sim->halo.ghost));
+  PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
+  if (sim->size > 1) { /* this rank's work per evaluation (ParticleWorks summed: every pair it lists is its own),
+                         for the imbalance over the run that the summary reports */
+    PetscReal w = 0;
+    for (PetscInt q = 0; q < P->n; q++) w += ParticleWork(P->kind[q]);
+    if (sim->cl.listed) w += ListedPairWork * (PetscReal)sim->cl.pstart[sim->cl.n];
+    if (sim->cl.wlisted) w += ListedPairWork * (PetscReal)sim->cl.wstart[sim->cl.wn];
+    sim->work = w;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* The work of each owned particle P.n (w[], by local index) in the evaluations to come. With a pair list just built
+   at these positions: ParticleWork plus ListedPairWork per listed pair it takes part in on this rank (a pair of two
+   owned particles half each; a pair with a ghost is all this rank's) and per wall pair; else ParticleWork alone.
+   Either way a function of the particles alone, so a restart cuts where the run it continues cut. */
+static PetscErrorCode ParticleWorks(Sim *sim, const ParticleView *P, PetscReal *w)
+{
+  const CellList *cl = &sim->cl;
 
   PetscFunctionBeginUser;
-  PetscCall(SimGetParticles(sim, &P));
-  for (PetscInt p = 0; p < P.n; p++) w += ParticleWork(P.kind[p]);
-  PetscCall(SimRestoreParticles(sim, &P));
-  PetscCallMPI(MPI_Allreduce(&w, &wmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
-  PetscCallMPI(MPI_Allreduce(&w, &wsum, 1, MPIU_REAL, MPI_SUM, sim->comm));
+  for (PetscInt q = 0; q < P->n; q++) w[q] = ParticleWork(P->kind[q]);
+  if (!sim->built || !cl->listed) PetscFunctionReturn(0);
+  for (PetscInt s = 0; s < cl->n; s++) {
+    const PetscInt qs = cl->src[s];
+    for (PetscInt k = cl->pstart[s]; k < cl->pstart[s + 1]; k++) {
+      const PetscInt qt = cl->src[cl->pj[k]];
+      if (qs < cl->nowned && qt < cl->nowned) {
+        w[qs] += 0.5 * ListedPairWork;
+        w[qt] += 0.5 * ListedPairWork;
+      } else w[qs < cl->nowned ? qs : qt] += ListedPairWork;
+    }
+  }
+  if (cl->wlisted)
+    for (PetscInt k = 0; k < cl->wn; k++) w[cl->src[cl->wslot[k]]] += ListedPairWork * (PetscReal)(cl->wstart[k + 1] - cl->wstart[k]);
+  PetscFunctionReturn(0);
+}
+
+/* max/mean over the ranks of the work w[] of their owned particles (collective). */
+static PetscErrorCode Imbalance(Sim *sim, PetscInt n, const PetscReal *w, PetscReal *imb)
+{
+  PetscReal loc = 0, wmax, wsum;
+
+  PetscFunctionBeginUser;
+  for (PetscInt q = 0; q < n; q++) loc += w[q];
+  PetscCallMPI(MPI_Allreduce(&loc, &wmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
+  PetscCallMPI(MPI_Allreduce(&loc, &wsum, 1, MPIU_REAL, MPI_SUM, sim->comm));
   *imb = wsum > 0 ? wmax * sim->size / wsum : 1.0;
   PetscFunctionReturn(0);
 }
 
-/* New cuts from the work per cell column and row and a migration to the new owners, with the same checks of
-   counts, mass and ids. */
-static PetscErrorCode Recut(Sim *sim)
+/* The work of the owned particles (ParticleWorks) and its imbalance over the ranks, from neighbours built anew at
+   the current positions when a pair list is kept (then the step's first evaluation takes them as they are:
+   sim->built); *w: allocated here, P->n entries. */
+static PetscErrorCode MeasureWork(Sim *sim, ParticleView *P, PetscReal **w, PetscReal *imb)
+{
+  PetscFunctionBeginUser;
+  if (sim->par.list_skin > 0 && !sim->par.reproducible) {
+    PetscCall(BuildNeighbours(sim, P));
+    sim->built = PETSC_TRUE;
+  }
+  PetscCall(PetscMalloc1(P->n + 1, w));
+  PetscCall(ParticleWorks(sim, P, *w));
+  PetscCall(Imbalance(sim, P->n, *w, imb));
+  PetscFunctionReturn(0);
+}
+
+/* New cuts from the work w[] per cell column and row and a migration to the new owners, with the same checks of
+   counts, mass and ids; then the work under the new cuts. */
+static PetscErrorCode Recut(Sim *sim, const PetscReal *w)
 {
   ParticleView P;
-  PetscReal   *hist;
+  PetscReal   *hist, *wn;
   Decomp      *dec = &sim->dec;
   PetscBool    migrated;
 
   PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(SimLogEvents.migrate, 0, 0, 0, 0));
   PetscCall(SimGetParticles(sim, &P));
   PetscCall(PetscCalloc1(dec->M + dec->N, &hist));
   for (PetscInt p = 0; p < P.n; p++) {
-    const PetscReal wt = ParticleWork(P.kind[p]);
-    hist[DecompCellIndex((P.x[2 * p] - dec->lo[0]) / dec->w[0], dec->M)] += wt;
-    hist[dec->M + DecompCellIndex((P.x[2 * p + 1] - dec->lo[1]) / dec->w[1], dec->N)] += wt;
+    hist[DecompCellIndex((P.x[2 * p] - dec->lo[0]) / dec->w[0], dec->M)] += w[p];
+    hist[dec->M + DecompCellIndex((P.x[2 * p + 1] - dec->lo[1]) / dec->w[1], dec->N)] += w[p];
   }
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist, (PetscMPIInt)(dec->M + dec->N), MPIU_REAL, MPI_SUM, sim->comm));
@@ -64,22 +130,49 @@ static PetscErrorCode Recut(Sim *sim)
   PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
   PetscCall(CellListCreate(dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
   sim->mig.force = PETSC_TRUE;
+  sim->built     = PETSC_FALSE;
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, dec, sim->vmax_prev, sim->step, sim->t, &migrated));
-  sim->nrebalance++;
-  PetscCall(Imbalance(sim, &sim->imbalance_cut));
+  sim->rates_valid = PETSC_FALSE;
+  PetscCall(PetscLogEventEnd(SimLogEvents.migrate, 0, 0, 0, 0));
+  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(MeasureWork(sim, &P, &wn, &sim->imbalance_cut));
+  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCall(PetscFree(wn));
   PetscFunctionReturn(0);
 }
 
-/* After a migration: if the ranks' work is out of balance by more than -sph_rebalance (and by more than a tenth
-   beyond what the last new cuts achieved: cuts along columns and rows cannot balance every flow), new cuts. */
+/* After a migration: if the ranks' work is out of balance by more than -sph_rebalance (and by more than half that
+   margin beyond what the last new cuts achieved: cuts along columns and rows cannot balance every flow), new cuts. */
 static PetscErrorCode Rebalance(Sim *sim)
 {
-  PetscReal imbalance;
+  ParticleView P;
+  PetscReal   *w, imbalance;
 
   PetscFunctionBeginUser;
-  PetscCall(Imbalance(sim, &imbalance));
-  if (sim->par.rebalance <= 0 || imbalance <= PetscMax(sim->par.rebalance, 1.1 * sim->imbalance_cut)) PetscFunctionReturn(0);
-  PetscCall(Recut(sim));
+  if (sim->par.rebalance <= 0) PetscFunctionReturn(0);
+  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(MeasureWork(sim, &P, &w, &imbalance));
+  PetscCall(SimRestoreParticles(sim, &P));
+  if (imbalance > PetscMax(sim->par.rebalance, (1 + 0.5 * (sim->par.rebalance - 1)) * sim->imbalance_cut)) {
+    PetscCall(Recut(sim, w));
+    sim->nrebalance++;
+  }
+  PetscCall(PetscFree(w));
+  PetscFunctionReturn(0);
+}
+
+/* New cuts on the work of the particles as they are now, whatever the imbalance. */
+static PetscErrorCode RecutOnWork(Sim *sim)
+{
+  ParticleView P;
+  PetscReal   *w, imbalance;
+
+  PetscFunctionBeginUser;
+  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(MeasureWork(sim, &P, &w, &imbalance));
+  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCall(Recut(sim, w));
+  PetscCall(PetscFree(w));
   PetscFunctionReturn(0);
 }
 
@@ -90,8 +183,20 @@ PetscErrorCode SimRedistribute(Sim *sim)
   PetscFunctionBeginUser;
   sim->mig.force = PETSC_TRUE;
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, &sim->dec, sim->vmax_prev, sim->step, sim->t, &migrated));
-  if (sim->size > 1) PetscCall(Recut(sim));
   sim->rates_valid = PETSC_FALSE;
+  sim->built       = PETSC_FALSE;
+  if (sim->size > 1) {
+    PetscCall(RecutOnWork(sim));
+    sim->nrebalance++;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimBalanceLaid(Sim *sim)
+{
+  PetscFunctionBeginUser;
+  if (sim->size == 1 || sim->par.rebalance <= 0 || !(sim->par.list_skin > 0 && !sim->par.reproducible)) PetscFunctionReturn(0);
+  PetscCall(RecutOnWork(sim));
   PetscFunctionReturn(0);
 }
 
@@ -103,9 +208,12 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.migrate, 0, 0, 0, 0));
   PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, &sim->dec, sim->vmax_prev, sim->step, sim->t, &migrated));
-  if (migrated && sim->size > 1) PetscCall(Rebalance(sim));
-  if (migrated) sim->rates_valid = PETSC_FALSE;
+  if (migrated) {
+    sim->rates_valid = PETSC_FALSE;
+    sim->built       = PETSC_FALSE;
+  }
   PetscCall(PetscLogEventEnd(SimLogEvents.migrate, 0, 0, 0, 0));
+  if (migrated && sim->size > 1) PetscCall(Rebalance(sim));
   PetscFunctionReturn(0);
 }
 
@@ -156,24 +264,17 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
   PetscCall(SimGetParticles(sim, &P));
   PetscCall(ListServes(sim, P.x, first, &reuse));
   if (first) sim->list_age = reuse ? sim->list_age + 1 : 0;
-  PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
-  if (reuse) PetscCall(HaloRefresh(&sim->halo, &sim->dec, &P));
-  else PetscCall(HaloExchange(&sim->halo, &sim->dec, &P));
-  PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
   if (reuse) {
+    PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
+    PetscCall(HaloRefresh(&sim->halo, &sim->dec, &P));
+    PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
+    PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
     CellListRefresh(&sim->cl, P.x, sim->halo.ghost.x);
+    SPHSlotsRefresh(&sim->slots, &sim->cl, &P, &sim->halo.ghost);
     sim->nreused++;
-  } else {
-    PetscCall(CellListBuild(&sim->cl, P.n, P.x, P.kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
-    if (sim->par.list_skin > 0 && !sim->par.reproducible) {
-      PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
-      if (sim->par.boundary_extrapolate) PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
-    }
-  }
-  if (reuse) SPHSlotsRefresh(&sim->slots, &sim->cl, &P, &sim->halo.ghost);
-  else PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, &P, &sim->halo.ghost));
-  PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
+    PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
+  } else if (!sim->built) PetscCall(BuildNeighbours(sim, &P));
+  sim->built = PETSC_FALSE; /* the next evaluation finds the particles moved */
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCall(PetscLogEventBegin(SimLogEvents.rates, 0, 0, 0, 0));
   if (sim->par.boundary_extrapolate) { /* boundary densities from the fluid around them, ghosts' from their owners */
@@ -223,7 +324,7 @@ static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
   const CellList *cl = &sim->cl;
   const SPHRate  *rate = sim->slots.rate;
   const PetscReal h  = sim->par.h;
-  PetscReal       mu = 0, a2 = 0, loc = PETSC_MAX_REAL, glob;
+  PetscReal       mu = 0, a2 = 0, loc[2] = {PETSC_MAX_REAL, -sim->work}, gl[2], glob;
 
   PetscFunctionBeginUser;
   for (PetscInt s = 0; s < cl->n; s++) { /* owned slots, in slot order, which streams */
@@ -231,10 +332,12 @@ static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
     mu = PetscMax(mu, rate[s].mu);
     if (sim->slots.part[s].kind == SPH_KIND_FLUID) a2 = PetscMax(a2, rate[s].ax * rate[s].ax + rate[s].ay * rate[s].ay);
   }
-  if (cl->nowned > 0) loc = h / (sim->par.c0 + mu);
-  if (a2 > 0) loc = PetscMin(loc, PetscSqrtReal(h / PetscSqrtReal(a2)));
-  PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPIU_REAL, MPI_MIN, sim->comm));
-  glob *= sim->par.cfl;
+  if (cl->nowned > 0) loc[0] = h / (sim->par.c0 + mu);
+  if (a2 > 0) loc[0] = PetscMin(loc[0], PetscSqrtReal(h / PetscSqrtReal(a2)));
+  PetscCallMPI(MPI_Allreduce(loc, gl, 2, MPIU_REAL, MPI_MIN, sim->comm)); /* and the largest rank's work */
+  sim->work_sum += sim->work;
+  sim->work_max_sum -= gl[1];
+  glob = gl[0] * sim->par.cfl;
   PetscCheck(glob > 0 && !PetscIsInfOrNanReal(glob), sim->comm, PETSC_ERR_FP, "Time step %g s at step %" PetscInt_FMT " is not positive and finite: the run has blown up", (double)glob, sim->step);
   if (sim->par.tfinal > sim->t && sim->t + glob > sim->par.tfinal) glob = sim->par.tfinal - sim->t;
   *dt = glob;

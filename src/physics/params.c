@@ -27,7 +27,7 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1)"),
   ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
   ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01, single particles reach 0.1 in an impact on a wall, a run at too large a time step passes 0.5"),
-  ENTRY("-sph_rebalance", rebalance, SPH_PARAM_REAL, "Cut the domain anew where the particle work balances whenever, at a migration, the largest rank's work exceeds this many times the mean (1, > 1); 0 keeps the cuts of t = 0"),
+  ENTRY("-sph_rebalance", rebalance, SPH_PARAM_REAL, "Cut the domain anew where the work balances (particles and, with a pair list, their listed pairs) at t = 0 and whenever, at a migration, the largest rank's work exceeds this many times the mean (1, > 1); 0 keeps the first cuts, on particle counts"),
   ENTRY("-sph_boundary_extrapolate", boundary_extrapolate, SPH_PARAM_BOOL, "Boundary particles take the pressure of the fluid around them, extrapolated along the body force (Adami et al. 2012), instead of evolving their density by continuity (the seed's dynamic boundaries, which keep the compression of an impact and hold the fluid a spacing or more off the wall afterwards)"),
   ENTRY("-sph_reproducible", reproducible, SPH_PARAM_BOOL, "Sum each particle's neighbours from its own side in ascending global id, so the particle state is bitwise the same at any rank count (the sums cost about twice as much)"),
   ENTRY("-sph_cfl", cfl, SPH_PARAM_REAL, "Time-step factor on Monaghan's force and acoustic criteria (1); the dam break is stable to 0.7 with the shipped settings, the seed's scheme to about 0.3"),
@@ -65,7 +65,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->kgc             = PETSC_FALSE;
   par->reproducible    = PETSC_FALSE;
   par->cfl             = 0.3;
-  par->rebalance       = 1.2;
+  par->rebalance       = 1.05;
   par->max_density_dev = 0.2; /* an impact's peaks reach 0.1 (dam break on a wall, H/dx 60); a blow-up passes 0.5 */
   par->tfinal          = 1.0;
   par->max_steps       = -1;
