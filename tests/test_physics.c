@@ -186,19 +186,24 @@ START_TEST(health_classification)
   const double          x[2] = {0.5, 0.2}, v[2] = {0.3, -0.1}, nan_x[2] = {NAN, 0.2}, inf_v[2] = {INFINITY, 0};
   const double          above[2] = {1.2, 0.6}, below[2] = {0.5, -0.2}, side_low[2] = {-0.2, 0.3};
 
-  ck_assert_int_eq(sph_health(&open, x, v, 1005.0, 1, 0), SPH_HEALTHY);
-  ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 1, 0), SPH_FAULT_NONFINITE);
-  ck_assert_int_eq(sph_health(&open, x, inf_v, 1000.0, 1, 0), SPH_FAULT_NONFINITE);
-  ck_assert_int_eq(sph_health(&open, x, v, NAN, 0, 0), SPH_FAULT_NONFINITE);  /* boundaries: density only */
-  ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 0, 0), SPH_HEALTHY);
-  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 0), SPH_FAULT_DENSITY);
-  ck_assert_int_eq(sph_health(&open, x, v, 850.0, 1, 0), SPH_FAULT_DENSITY);   /* stretched too */
-  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 0, 0), SPH_HEALTHY);        /* not for boundaries */
-  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 1), SPH_FAULT_LEAK);     /* a leak outranks density */
-  ck_assert_int_eq(sph_health(&open, above, v, 1000.0, 1, 0), SPH_LEFT_TOP);   /* over the wall of an open tank */
-  ck_assert_int_eq(sph_health(&closed, above, v, 1000.0, 1, 0), SPH_FAULT_OUTSIDE);
-  ck_assert_int_eq(sph_health(&open, below, v, 1000.0, 1, 1), SPH_FAULT_OUTSIDE); /* through the bed */
-  ck_assert_int_eq(sph_health(&open, side_low, v, 1000.0, 1, 1), SPH_FAULT_OUTSIDE); /* through a wall, below its top */
+  ck_assert_int_eq(sph_health(&open, x, v, 1005.0, 1, 0, 0), SPH_HEALTHY);
+  ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 1, 0, 0), SPH_FAULT_NONFINITE);
+  ck_assert_int_eq(sph_health(&open, x, inf_v, 1000.0, 1, 0, 0), SPH_FAULT_NONFINITE);
+  ck_assert_int_eq(sph_health(&open, x, v, NAN, 0, 0, 0), SPH_FAULT_NONFINITE);  /* boundaries: density only */
+  ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 0, 0, 0), SPH_HEALTHY);
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 0, 0), SPH_FAULT_DENSITY);
+  ck_assert_int_eq(sph_health(&open, x, v, 850.0, 1, 0, 0), SPH_FAULT_DENSITY);   /* stretched too */
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 0, 0, 0), SPH_HEALTHY);        /* not for boundaries */
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 1, 0), SPH_FAULT_LEAK);     /* a leak outranks density */
+  ck_assert_int_eq(sph_health(&open, above, v, 1000.0, 1, 0, 0), SPH_LEFT_TOP);   /* over the wall of an open tank */
+  ck_assert_int_eq(sph_health(&closed, above, v, 1000.0, 1, 0, 0), SPH_FAULT_OUTSIDE);
+  ck_assert_int_eq(sph_health(&open, below, v, 1000.0, 1, 1, 0), SPH_FAULT_OUTSIDE); /* through the bed */
+  ck_assert_int_eq(sph_health(&open, side_low, v, 1000.0, 1, 1, 0), SPH_FAULT_OUTSIDE); /* through a wall, below its top */
+  /* a "leak" of a particle that began the step above the walls: a splash over a wall of an open tank, removed; in a
+     closed tank, or from below the walls' top, a fault */
+  ck_assert_int_eq(sph_health(&open, x, v, 1000.0, 1, 1, 1), SPH_LEFT_TOP);
+  ck_assert_int_eq(sph_health(&closed, x, v, 1000.0, 1, 1, 1), SPH_FAULT_LEAK);
+  ck_assert_int_eq(sph_health(&open, x, v, 1000.0, 1, 1, 0), SPH_FAULT_LEAK);
 }
 END_TEST
 

@@ -461,7 +461,7 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
     }
     vmax2 = PetscMax(vmax2, P.v[2 * p] * P.v[2 * p] + P.v[2 * p + 1] * P.v[2 * p + 1]);
     {
-      const SPHHealth hs = sph_health(&sim->health, &P.x[2 * p], &P.v[2 * p], P.rho[p], 1, sc->leaked(sc, t1, P.x[2 * p], P.x[2 * p + 1]));
+      const SPHHealth hs = sph_health(&sim->health, &P.x[2 * p], &P.v[2 * p], P.rho[p], 1, sc->leaked(sc, t1, P.x[2 * p], P.x[2 * p + 1]), sim->x0[2 * p + 1] >= sc->leak_top);
       if (hs == SPH_LEFT_TOP) PetscCall(PushLeaver(sim, p));
       else if (hs > *wcause) { *wcause = hs; *worst = p; }
     }
