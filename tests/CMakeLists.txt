@@ -337,9 +337,9 @@ set_tests_properties(cluster_scripts PROPERTIES LABELS "cluster;quick" TIMEOUT 6
 
 # ---- cluster: the job chain of scripts/cluster_submit.sh on a real one-node Slurm started by the test ----
 # tests/check_slurm.py starts munged, slurmctld and slurmd as root from a slurm.conf of its own (temporary
-# directory, free ports), runs the dam break at a/dx 57 uninterrupted (to t = 0.3 s, doubled until it takes 40 s;
-# the finer spacing keeps a fast machine from doubling past 0.6 s: the shipped dam break leaks a particle through a
-# wall after about 0.7 s of its sloshing, beyond the scene's 0.2 s),
+# directory, free ports), runs the dam break at a/dx 57 uninterrupted (to t = 0.3 s; on a fast machine at a -sph_cfl
+# cut, up to twice, until it takes 40 s: the end time stays put, since the shipped dam break can leak a slow
+# particle into a wall after about 0.7 s of its sloshing, beyond the scene's 0.2 s),
 # then as a chain of 1-minute jobs warned 30 s before their limit, and requires a resubmission, every job
 # COMPLETED and the chain's snapshots and diagnostics equal to the uninterrupted run's to 1e-10. It skips (77)
 # without slurm-wlm and munge or when not root. About 1.5-5 minutes on 2 cores, most of it the two runs.
@@ -350,8 +350,8 @@ set_tests_properties(slurm_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 
                      ENVIRONMENT "${PY_TEST_ENV};${MPI_TEST_ENV}")
 # The PBS job script's own logic (its clock asks for the checkpoint at the walltime less the margin, the
 # resubmission with its dependency) under a stand-in qsub that kills at the walltime as PBS does; no PBS server.
-# 1-minute jobs warned 45 s early, the dam break at a/dx 57 to t = 0.2 s (doubled until the uninterrupted run takes
-# 25 s): about 2 min.
+# 1-minute jobs warned 45 s early, the dam break at a/dx 57 to t = 0.2 s (-sph_cfl cut until the uninterrupted run
+# takes 25 s): about 2 min.
 add_test(NAME pbs_standin_chain COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py --scheduler pbs-standin
          --sphwave ${SPHWAVE} --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${RUNDIR}/pbs_standin_chain --time 1 --margin 45
          --tfinal 0.2 --min-wall 25 -- -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -sph_dx 0.001 -output_interval 0.05)

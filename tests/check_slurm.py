@@ -21,8 +21,9 @@ dependency; the stand-in sends SIGTERM at the walltime and SIGKILL 2 s later, as
 
   check_slurm.py --sphwave build/sphwave --mpiexec mpirun --workdir DIR [--time 1] [--margin 30] [--timeout 480]
                  [--rtol 1e-10] --tfinal T [--min-wall 40] -- SPHWAVE OPTIONS (an -options_file and overrides; no
-                 -output_dir, no -sph_tfinal: --tfinal gives it, doubled up to twice until the uninterrupted run
-                 takes --min-wall s, so that it outlasts the first job on a fast machine too)
+                 -output_dir, no -sph_tfinal: --tfinal gives it; on a fast machine -sph_cfl is cut, up to twice,
+                 until the uninterrupted run takes --min-wall s, so that it outlasts the first job: more steps to the
+                 same end time, which keeps the case within the time its options file is made for)
 """
 import argparse
 import glob
@@ -324,7 +325,8 @@ def main():
     ap.add_argument('--max-jobs', type=int, default=8)
     ap.add_argument('--timeout', type=float, default=480, help='seconds for the chain to end')
     ap.add_argument('--rtol', type=float, default=1e-10)
-    ap.add_argument('--tfinal', type=float, required=True, help='-sph_tfinal of the case (doubled on a fast machine)')
+    ap.add_argument('--tfinal', type=float, required=True, help='-sph_tfinal of the case')
+    ap.add_argument('--cfl', type=float, default=0.3, help='-sph_cfl of the case (cut on a fast machine)')
     ap.add_argument('--min-wall', type=float, default=40, help='seconds the uninterrupted run must take at least')
     ap.add_argument('solver', nargs=argparse.REMAINDER)
     a = ap.parse_args()
@@ -348,24 +350,26 @@ def main():
     t_start = time.time()
 
     # The uninterrupted run first (the cluster is not up yet: the two would share the cores). It must take clearly
-    # longer than a job's time before its signal, or the chain would finish in one job: on a fast machine the
-    # end time is doubled (at most twice) until it takes --min-wall seconds.
-    tfinal = a.tfinal
+    # longer than a job's time before its signal, or the chain would finish in one job: on a fast machine -sph_cfl
+    # is cut (at most twice, by at most 4) in proportion until it takes --min-wall seconds. (Doubling the end time instead took the dam break
+    # to four and six times the 0.2 s of its options file, where a slow particle drifted into a wall at 0.79 s.)
+    tfinal, cfl = a.tfinal, a.cfl
     for attempt in range(3):
         shutil.rmtree(ref, ignore_errors=True)
         t0 = time.time()
         r = subprocess.run([a.mpiexec, '-n', str(a.ranks), '--oversubscribe', a.sphwave] + solver
-                           + ['-sph_tfinal', repr(tfinal), '-output_dir', ref, '-quiet'], env=env, capture_output=True, text=True)
+                           + ['-sph_tfinal', repr(tfinal), '-sph_cfl', repr(cfl), '-output_dir', ref, '-quiet'],
+                           env=env, capture_output=True, text=True)
         if r.returncode != 0:
             print(r.stdout[-3000:], r.stderr[-3000:])
             log(f'FAIL: the uninterrupted run exited with status {r.returncode}')
             return 1
         t_ref = time.time() - t0
-        log(f'uninterrupted run to t = {tfinal:g} s: {t_ref:.1f} s at {a.ranks} ranks')
+        log(f'uninterrupted run to t = {tfinal:g} s at -sph_cfl {cfl:g}: {t_ref:.1f} s at {a.ranks} ranks')
         if t_ref >= a.min_wall:
             break
-        tfinal *= 2
-    solver = solver + ['-sph_tfinal', repr(tfinal)]
+        cfl *= max(0.25, t_ref / (1.4 * a.min_wall))  # aimed at two fifths beyond --min-wall: mostly one more run
+    solver = solver + ['-sph_tfinal', repr(tfinal), '-sph_cfl', repr(cfl)]
 
     cl = Cluster() if a.scheduler == 'slurm' else StandinPBS()
     try:
