@@ -27,6 +27,7 @@ dependency; the stand-in sends SIGTERM at the walltime and SIGKILL 2 s later, as
 """
 import argparse
 import glob
+import json
 import os
 import re
 import shutil
@@ -326,7 +327,6 @@ def main():
     ap.add_argument('--timeout', type=float, default=480, help='seconds for the chain to end')
     ap.add_argument('--rtol', type=float, default=1e-10)
     ap.add_argument('--tfinal', type=float, required=True, help='-sph_tfinal of the case')
-    ap.add_argument('--cfl', type=float, default=0.3, help='-sph_cfl of the case (cut on a fast machine)')
     ap.add_argument('--min-wall', type=float, default=40, help='seconds the uninterrupted run must take at least')
     ap.add_argument('solver', nargs=argparse.REMAINDER)
     a = ap.parse_args()
@@ -353,23 +353,24 @@ def main():
     # longer than a job's time before its signal, or the chain would finish in one job: on a fast machine -sph_cfl
     # is cut (at most twice, by at most 4) in proportion until it takes --min-wall seconds. (Doubling the end time instead took the dam break
     # to four and six times the 0.2 s of its options file, where a slow particle drifted into a wall at 0.79 s.)
-    tfinal, cfl = a.tfinal, a.cfl
+    tfinal, cfl = a.tfinal, None  # the options file's -sph_cfl until a cut is needed
     for attempt in range(3):
         shutil.rmtree(ref, ignore_errors=True)
         t0 = time.time()
         r = subprocess.run([a.mpiexec, '-n', str(a.ranks), '--oversubscribe', a.sphwave] + solver
-                           + ['-sph_tfinal', repr(tfinal), '-sph_cfl', repr(cfl), '-output_dir', ref, '-quiet'],
-                           env=env, capture_output=True, text=True)
+                           + ['-sph_tfinal', repr(tfinal)] + (['-sph_cfl', repr(cfl)] if cfl else [])
+                           + ['-output_dir', ref, '-quiet'], env=env, capture_output=True, text=True)
         if r.returncode != 0:
             print(r.stdout[-3000:], r.stderr[-3000:])
             log(f'FAIL: the uninterrupted run exited with status {r.returncode}')
             return 1
         t_ref = time.time() - t0
-        log(f'uninterrupted run to t = {tfinal:g} s at -sph_cfl {cfl:g}: {t_ref:.1f} s at {a.ranks} ranks')
+        used = json.load(open(os.path.join(ref, 'summary.json')))['parameters']['cfl']
+        log(f'uninterrupted run to t = {tfinal:g} s at -sph_cfl {used:g}: {t_ref:.1f} s at {a.ranks} ranks')
         if t_ref >= a.min_wall:
             break
-        cfl *= max(0.25, t_ref / (1.4 * a.min_wall))  # aimed at two fifths beyond --min-wall: mostly one more run
-    solver = solver + ['-sph_tfinal', repr(tfinal), '-sph_cfl', repr(cfl)]
+        cfl = used * max(0.25, t_ref / (1.4 * a.min_wall))  # aimed at two fifths beyond --min-wall: mostly one more run
+    solver = solver + ['-sph_tfinal', repr(tfinal)] + (['-sph_cfl', repr(cfl)] if cfl else [])
 
     cl = Cluster() if a.scheduler == 'slurm' else StandinPBS()
     try:

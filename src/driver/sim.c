@@ -24,8 +24,10 @@ PetscErrorCode SimRegisterEvents(void)
   PetscFunctionReturn(0);
 }
 
-/* Ghosts, cells, slots and (unless -sph_list_skin 0 or -sph_reproducible) the pair lists of the particles P, from
-   scratch. */
+/* Whether the evaluations keep a pair list: not with -sph_list_skin 0 nor -sph_reproducible. */
+static inline PetscBool Listing(const SPHParams *par) { return par->list_skin > 0 && !par->reproducible ? PETSC_TRUE : PETSC_FALSE; }
+
+/* Ghosts, cells, slots and (when Listing) the pair lists of the particles P, from scratch. */
 static PetscErrorCode BuildNeighbours(Sim *sim, ParticleView *P)
 {
   PetscFunctionBeginUser;
@@ -34,7 +36,7 @@ static PetscErrorCode BuildNeighbours(Sim *sim, ParticleView *P)
   PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
   PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
   PetscCall(CellListBuild(&sim->cl, P->n, P->x, P->kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
-  if (sim->par.list_skin > 0 && !sim->par.reproducible) {
+  if (Listing(&sim->par)) {
     PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
     if (sim->par.boundary_extrapolate) PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
   }
@@ -96,7 +98,7 @@ static PetscErrorCode Imbalance(Sim *sim, PetscInt n, const PetscReal *w, PetscR
 static PetscErrorCode MeasureWork(Sim *sim, ParticleView *P, PetscReal **w, PetscReal *imb)
 {
   PetscFunctionBeginUser;
-  if (sim->par.list_skin > 0 && !sim->par.reproducible) {
+  if (Listing(&sim->par)) {
     PetscCall(BuildNeighbours(sim, P));
     sim->built = PETSC_TRUE;
   }
@@ -195,7 +197,7 @@ PetscErrorCode SimRedistribute(Sim *sim)
 PetscErrorCode SimBalanceLaid(Sim *sim)
 {
   PetscFunctionBeginUser;
-  if (sim->size == 1 || sim->par.rebalance <= 0 || !(sim->par.list_skin > 0 && !sim->par.reproducible)) PetscFunctionReturn(0);
+  if (sim->size == 1 || sim->par.rebalance <= 0 || !Listing(&sim->par)) PetscFunctionReturn(0);
   PetscCall(RecutOnWork(sim));
   PetscFunctionReturn(0);
 }
