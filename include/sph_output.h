@@ -33,7 +33,8 @@ typedef struct {
   PetscReal      imbalance_pairs, imbalance_particles;
   PetscReal      imbalance_work_run; /* the largest rank's work over the mean, summed over the steps (ParticleWorks) */
   PetscInt64     ghosts, ghosts_max;  /* ghost copies received, all ranks and the largest rank */
-  PetscInt       ghost_record;        /* bytes per ghost in the halo messages */
+  PetscInt       ghost_record;        /* bytes per ghost in the messages that find the ghosts (HaloExchange) */
+  PetscInt       ghost_refresh;       /* bytes per ghost in a refresh of the same ghosts (HaloRefresh) */
   PetscInt       list_reuses;         /* evaluations that reused the last pair list, ghosts and slots */
   const char    *pair_sums;           /* which loop evaluates the sums of eq. 4 (SPHRatesLoop) */
 } RunSummary;

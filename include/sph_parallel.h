@@ -48,12 +48,15 @@ static inline PetscInt DecompCellIndex(PetscReal s, PetscInt n)
 
 /* Ghost exchange. A ghost carries every field the table marks with one of the flags HaloCreate was given
    (SPH_FIELD_GHOST, and SPH_FIELD_ORDER in the reproducible mode), packed into one record of recsize bytes (layout
-   from the table at HaloCreate). */
+   from the table at HaloCreate). A refresh sends the same ghosts' SPH_FIELD_STATE fields alone, nstate reals each:
+   mass, kind and id do not change while the ghosts stay the same particles. */
 typedef struct {
   MPI_Comm     comm;              /* private duplicate: halo tags never meet anybody else's */
   PetscInt     fields;            /* SPH_FIELD_* flags of the fields a ghost carries */
   PetscInt     nsend[9], nrecv[9];
   size_t       recsize, recoff[SPH_MAX_FIELDS]; /* record size, offset of each ghost field in it */
+  PetscInt     nfield, field[SPH_MAX_FIELDS];     /* the table's ghost fields, by index */
+  PetscInt     nstate, nsfield, sfield[SPH_MAX_FIELDS]; /* a refresh's reals per ghost, and its fields */
   PetscInt     cap_send, cap_recv;
   char        *sbuf, *rbuf;       /* send records (by direction) and received records (contiguous) */
   PetscInt    *sidx;              /* local index of each sent record, for HaloUpdateSlots */

@@ -27,8 +27,9 @@ typedef struct {
 } ParticleView;
 
 /* What reads a field: its ghost copies (the sums read it on neighbouring ranks), snapshots, checkpoints, and the
-   ghost copies of the reproducible mode only (the global id that orders each particle's sum). */
-enum { SPH_FIELD_GHOST = 1, SPH_FIELD_SNAPSHOT = 2, SPH_FIELD_CHECKPOINT = 4, SPH_FIELD_ORDER = 8 };
+   ghost copies of the reproducible mode only (the global id that orders each particle's sum). SPH_FIELD_STATE: a
+   real field a step changes (position, velocity, density), the only ones a ghost refresh sends again. */
+enum { SPH_FIELD_GHOST = 1, SPH_FIELD_SNAPSHOT = 2, SPH_FIELD_CHECKPOINT = 4, SPH_FIELD_ORDER = 8, SPH_FIELD_STATE = 16 };
 
 typedef struct {
   const char   *name;     /* DMSwarm field name */

@@ -19,8 +19,12 @@ load imbalance (max/mean over the ranks of the pairs within 2h and of the owned 
 the work of particles and listed pairs summed over the steps: what the cuts balance, and what a run loses to it) and the
 candidate pairs the loop tests per pair within 2h (summary.json). Prints a table, writes OUT/throughput.csv.
 
+On a machine whose cores are shared (a VM: the same run's wall time varies by 10-20 % from minute to minute) give
+--repeat N: N rounds, each running every case and rank count once in turn; a row is then the round of median wall
+time, and its speed-up the median over the rounds of that round's 1-rank wall time over its own (range in the CSV).
+
   scripts/bench_throughput.py [--cases small,large] [--ranks 1,2,4] [--steps 400] [--bin build/sphwave]
-      [--out bench] [--large-res 224]
+      [--out bench] [--large-res 224] [--repeat 1]
 """
 import argparse
 import json
@@ -43,6 +47,10 @@ ap.add_argument('--steps', type=int, default=400, help='steps of the large case'
 ap.add_argument('--large-res', type=float, default=224, help='a/dx of the large case (a = 0.05715 m)')
 ap.add_argument('--bin', default=os.path.join(ROOT, 'build', 'sphwave'))
 ap.add_argument('--out', default=os.path.join(ROOT, 'bench'))
+ap.add_argument('--repeat', type=int, default=1,
+                help='rounds: every case and rank count once per round, in turn, so that a shared machine\'s slow spells '
+                     'fall on all of them; each row is the round of median wall time, the speed-up the median of the '
+                     'rounds\' own speed-ups')
 a = ap.parse_args()
 if not os.path.exists(a.bin):
     sys.exit(f'bench_throughput.py: no solver binary at {a.bin} (build it, or give --bin)')
@@ -113,18 +121,38 @@ print(f'fixed memory of a rank (1 step, {s0["fluid_particles"] + s0["boundary_pa
 
 rows = []
 ranks = [int(r) for r in a.ranks.split(',')]
-for case in a.cases.split(','):
+cases = a.cases.split(',')
+if a.repeat < 1:
+    sys.exit(f'bench_throughput.py: --repeat {a.repeat}: give at least 1 round')
+rounds = {(c, n): [] for c in cases for n in ranks}
+for k in range(a.repeat):
+    for case in cases:
+        for np_ in ranks:
+            outdir, s, (stage, ev), rss = run(case, np_, CASES[case])
+            rounds[case, np_].append(dict(outdir=outdir, s=s, stage=stage, ev=ev, rss=rss,
+                                          front=front_error(outdir) if case == 'small' else float('nan')))
+            if a.repeat > 1:
+                print(f'round {k + 1}: {case} np {np_}: {s["wall_seconds"]:.2f} s', flush=True)
+for case in cases:
     one = None
     for np_ in ranks:
-        outdir, s, (stage, ev), rss = run(case, np_, CASES[case])
+        runs = rounds[case, np_]
+        walls = [r['s']['wall_seconds'] for r in runs]
+        pick = runs[sorted(range(len(runs)), key=lambda i: walls[i])[(len(runs) - 1) // 2]]
+        outdir, s, stage, ev, rss = pick['outdir'], pick['s'], pick['stage'], pick['ev'], pick['rss']
         thr = s['fluid_particle_steps_per_second']
         if np_ == ranks[0]:
             one = (np_, thr)
+            ones = [r['s']['wall_seconds'] for r in runs]
+        ups = [o / w for o, w in zip(ones, walls)]
         steps = max(1, s['steps'])
         ntot = s['fluid_particles'] + s['boundary_particles']
         row = dict(case=case, ranks=np_, fluid_particles=s['fluid_particles'], boundary_particles=s['boundary_particles'],
                    steps=s['steps'], wall_s=s['wall_seconds'], fluid_particle_steps_per_s=thr, per_rank=thr / np_,
-                   speedup=thr / one[1] if one and one[0] == 1 else float('nan'),
+                   speedup=float(np.median(ups)) if one and one[0] == 1 else float('nan'),
+                   speedup_min=min(ups) if one and one[0] == 1 else float('nan'),
+                   speedup_max=max(ups) if one and one[0] == 1 else float('nan'),
+                   wall_min_s=min(walls), wall_max_s=max(walls), rounds=len(runs),
                    peak_rss_MB_largest_rank=max(rss) / 2**20, sum_rss_MB=sum(rss) / 2**20,
                    bytes_per_particle=(sum(rss) - np_ * fixed) / ntot,
                    candidates_per_pair=s.get('candidates_per_pair', float('nan')),
@@ -135,12 +163,14 @@ for case in a.cases.split(','):
                    ghost_record_bytes=s.get('ghost_record_bytes', 0),
                    halo_messages_per_step=sum(ev.get(e, {}).get('mess', 0) for e in ('SPHHalo', 'SPHRates')) / steps,
                    halo_kB_per_step=sum(ev.get(e, {}).get('bytes', 0) for e in ('SPHHalo', 'SPHRates')) / steps / 1e3,
-                   front_error_pct=front_error(outdir) if case == 'small' else float('nan'))
+                   front_error_pct=pick['front'])
         for e in PHASES:
             row['share_' + e[3:].lower()] = ev[e]['time'] / stage if e in ev and stage > 0 else float('nan')
         rows.append(row)
+        spread = (f' (rounds: {min(walls):.1f}-{max(walls):.1f} s, speed-ups {row["speedup_min"]:.2f}-{row["speedup_max"]:.2f})'
+                  if len(runs) > 1 else '')
         print(f'{case} np {np_}: {thr / 1e6:.3g} M fluid particle-steps/s ({thr / np_ / 1e6:.3g} per rank), '
-              f'{s["wall_seconds"]:.1f} s, speed-up {row["speedup"]:.2f}', flush=True)
+              f'{s["wall_seconds"]:.1f} s, speed-up {row["speedup"]:.2f}{spread}', flush=True)
 
 print(f'\n{"case":6s} {"np":>2s} {"fluid":>7s} {"steps":>6s} {"wall s":>7s} {"M/s":>6s} {"M/s/rk":>6s} {"speedup":>7s} '
       f'{"MB max":>6s} {"B/part":>6s} {"cand/pr":>7s} {"imb":>5s} {"imbrun":>6s} {"ghosts":>7s} {"msg/st":>6s} {"kB/st":>7s} '

@@ -85,12 +85,14 @@ r2 = runs[2]
 g2 = r2['s']['ghosts'] / 2
 halo2 = r2['ev']['SPHHalo']['time'] / STEPS
 msg2 = r2['ev']['SPHHalo']['mess'] / STEPS / 2                # per rank per step
-rec = r2['s']['ghost_record_bytes']
+# bytes per ghost in the step's two evaluations: a refresh sends position, velocity and density alone; the full
+# record (mass and kind too) goes only when the ghosts are found again, every few evaluations
+rec = r2['s'].get('ghost_refresh_bytes', r2['s']['ghost_record_bytes'])
 c_ghost_halo = max(0.0, (halo2 - msg2 * 1e-6) / g2) if g2 else float('nan')  # on-node latency ~1 us taken out
 c_ghost = c_ghost_halo + 0.5 * c_sums
 print(f'\nmeasured: {1e9 * c_part:.0f} ns per fluid particle-step at 1 rank ({1e9 * c_sums:.0f} ns of it per particle in '
       f'the sums); halo at 2 ranks {1e6 * halo2:.0f} us per step for {g2:.0f} ghosts per rank and {msg2:.0f} messages '
-      f'per rank: {1e9 * c_ghost_halo:.0f} ns per ghost in the halo, {1e9 * c_ghost:.0f} ns with its pairs; {rec} B per ghost')
+      f'per rank: {1e9 * c_ghost_halo:.0f} ns per ghost in the halo, {1e9 * c_ghost:.0f} ns with its pairs; {rec} B per ghost in a refresh')
 
 # ---- 2. the counts against the runs ----
 print('\nmodel counts against the runs (slabs along the flume):')

@@ -1,7 +1,8 @@
-/* Parallel tests at any rank count: cell-list neighbours and every variant of the rates against brute force,
+/* Parallel tests at any rank count: cell-list neighbours (and the ghosts' refresh) and every variant of the rates against brute force,
    conservation through migration over
    200 dam-break steps, and rank independence (this rank count against one rank). Assertions are collective. */
 #include <check.h>
+#include <math.h>
 #include <stdlib.h>
 #include "sph_sim.h"
 #include "sph_pairloop.h"
@@ -115,6 +116,26 @@ START_TEST(neighbours_match_brute_force)
     free(count); free(idsum); free(idsq); free(id);
   }
   ck_assert_msg(AllTrue(bad == 0), "neighbour sets differ from brute force for %" PetscInt_FMT " particles on some rank", bad);
+  { /* a refresh: the same ghosts with their owners' new position, velocity and density, mass and kind untouched */
+    const PetscInt ng = halo.nghost;
+    PetscReal     *gx = malloc(sizeof(PetscReal) * (2 * ng + 1));
+    for (PetscInt g = 0; g < 2 * ng; g++) gx[g] = halo.ghost.x[g];
+    for (PetscInt q = 0; q < n; q++) {
+      const PetscReal id = m[q];
+      x[2 * q] += 1e-6 * fmod(id, 7.0); x[2 * q + 1] -= 1e-6 * fmod(id, 5.0);
+      v[2 * q] = id; v[2 * q + 1] = -2 * id; rho[q] = 1000 + id; kind[q] = SPH_KIND_BOUNDARY;
+    }
+    ParticleView own = {PETSC_COMM_WORLD, n, x, v, rho, m, kind, NULL, NULL, NULL};
+    ck_assert(HaloRefresh(&halo, &dec, &own) == 0);
+    ck_assert(halo.nghost == ng);
+    bad = 0;
+    for (PetscInt g = 0; g < ng; g++) {
+      const PetscReal id = halo.ghost.m[g];
+      bad += halo.ghost.x[2 * g] != gx[2 * g] + 1e-6 * fmod(id, 7.0) || halo.ghost.x[2 * g + 1] != gx[2 * g + 1] - 1e-6 * fmod(id, 5.0) || halo.ghost.v[2 * g] != id || halo.ghost.v[2 * g + 1] != -2 * id || halo.ghost.rho[g] != 1000 + id || halo.ghost.kind[g] != SPH_KIND_FLUID;
+    }
+    ck_assert_msg(AllTrue(bad == 0), "a refresh gave %" PetscInt_FMT " ghosts other values than their owners'", bad);
+    free(gx);
+  }
   free(all); free(x); free(v); free(rho); free(m); free(kind);
   ck_assert(CellListDestroy(&cl) == 0);
   ck_assert(HaloDestroy(&halo) == 0);

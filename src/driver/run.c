@@ -59,6 +59,7 @@ static PetscErrorCode WorkStats(Sim *sim, RunSummary *sum)
   sum->ghosts       = tot[3];
   sum->ghosts_max   = mx[3];
   sum->ghost_record = (PetscInt)sim->halo.recsize;
+  sum->ghost_refresh = sim->halo.nstate * (PetscInt)sizeof(PetscReal);
   sum->candidates          = tot[0];
   sum->within              = tot[1];
   sum->imbalance_pairs     = tot[1] > 0 ? (PetscReal)mx[1] * sim->size / (PetscReal)tot[1] : 1.0;

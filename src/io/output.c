@@ -144,7 +144,7 @@ PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunS
     fprintf(f, "  \"fluid_particle_steps_per_second\": %.6g,\n", s->wall > 0 ? (double)s->nfluid * (double)s->steps / (double)s->wall : 0.0);
     fprintf(f, "  \"candidate_pairs\": %lld,\n  \"pairs_within_2h\": %lld,\n  \"candidates_per_pair\": %.4g,\n", (long long)s->candidates, (long long)s->within, s->within > 0 ? (double)s->candidates / (double)s->within : 0.0);
     fprintf(f, "  \"pair_list_reuses\": %" PetscInt_FMT ",\n  \"pair_sums\": \"%s\",\n", s->list_reuses, s->pair_sums ? s->pair_sums : "");
-    fprintf(f, "  \"ghosts\": %lld,\n  \"ghosts_max_rank\": %lld,\n  \"ghost_record_bytes\": %" PetscInt_FMT ",\n", (long long)s->ghosts, (long long)s->ghosts_max, s->ghost_record);
+    fprintf(f, "  \"ghosts\": %lld,\n  \"ghosts_max_rank\": %lld,\n  \"ghost_record_bytes\": %" PetscInt_FMT ",\n  \"ghost_refresh_bytes\": %" PetscInt_FMT ",\n", (long long)s->ghosts, (long long)s->ghosts_max, s->ghost_record, s->ghost_refresh);
     fprintf(f, "  \"imbalance_pairs_max_over_mean\": %.4g,\n  \"imbalance_particles_max_over_mean\": %.4g,\n  \"imbalance_work_over_run\": %.4g,\n", (double)s->imbalance_pairs, (double)s->imbalance_particles, (double)s->imbalance_work_run);
     fprintf(f, "  \"parameters\": ");
     JsonParameters(f, par);

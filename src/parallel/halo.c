@@ -13,10 +13,16 @@ PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, PetscInt fields, Halo
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *f = &SPHParticleFields[k];
     if (!(f->flags & halo->fields)) continue;
+    halo->field[halo->nfield++] = k;
     halo->recoff[k] = halo->recsize;
     halo->recsize += ParticleFieldSize(f);
+    if (!(f->flags & SPH_FIELD_STATE)) continue;
+    PetscCheck(f->type == PETSC_REAL, comm, PETSC_ERR_PLIB, "Field %s changes every step but is not real: a refresh sends reals", f->name);
+    halo->sfield[halo->nsfield++] = k;
+    halo->nstate += f->bs;
   }
   halo->recsize = (halo->recsize + 7) / 8 * 8; /* records stay 8-byte aligned */
+  PetscCheck(halo->nstate * sizeof(PetscReal) <= halo->recsize, comm, PETSC_ERR_PLIB, "A refresh record must fit the buffers of the records");
   PetscFunctionReturn(0);
 }
 
@@ -54,21 +60,62 @@ static PetscErrorCode Reserve(char **buf, PetscInt *cap, PetscInt need, size_t r
 /* Copies particle p of every ghost field of P into a record, or back (unpack). */
 static inline void PackRecord(const Halo *halo, const ParticleView *P, PetscInt p, char *rec)
 {
-  for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
+  for (PetscInt i = 0; i < halo->nfield; i++) {
+    const PetscInt       k = halo->field[i];
     const ParticleField *f = &SPHParticleFields[k];
-    if (!(f->flags & halo->fields)) continue;
-    const size_t sz = ParticleFieldSize(f);
+    const size_t         sz = ParticleFieldSize(f);
     memcpy(rec + halo->recoff[k], (const char *)ParticleFieldArray(P, f) + (size_t)p * sz, sz);
   }
 }
 
 static inline void UnpackRecord(const Halo *halo, const char *rec, ParticleView *P, PetscInt p)
 {
-  for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
+  for (PetscInt i = 0; i < halo->nfield; i++) {
+    const PetscInt       k = halo->field[i];
     const ParticleField *f = &SPHParticleFields[k];
-    if (!(f->flags & halo->fields)) continue;
-    const size_t sz = ParticleFieldSize(f);
+    const size_t         sz = ParticleFieldSize(f);
     memcpy((char *)ParticleFieldArray(P, f) + (size_t)p * sz, rec + halo->recoff[k], sz);
+  }
+}
+
+/* A refresh's records: the state fields of the particles idx[0..n) of P, one field at a time (a loop the compiler
+   unrolls on bs, instead of a copy per field and particle), nstate reals per record. */
+static void PackState(const Halo *halo, const ParticleView *P, PetscInt n, const PetscInt *idx, PetscReal *buf)
+{
+  PetscInt off = 0;
+  for (PetscInt i = 0; i < halo->nsfield; i++) {
+    const ParticleField *f = &SPHParticleFields[halo->sfield[i]];
+    const PetscReal     *a = (const PetscReal *)ParticleFieldArray(P, f);
+    const PetscInt       ns = halo->nstate;
+    if (f->bs == 2)
+      for (PetscInt r = 0; r < n; r++) {
+        buf[ns * r + off]     = a[2 * idx[r]];
+        buf[ns * r + off + 1] = a[2 * idx[r] + 1];
+      }
+    else
+      for (PetscInt r = 0; r < n; r++)
+        for (PetscInt b = 0; b < f->bs; b++) buf[ns * r + off + b] = a[f->bs * idx[r] + b];
+    off += f->bs;
+  }
+}
+
+/* The state fields of ghosts 0..n) from their records. */
+static void UnpackState(const Halo *halo, const PetscReal *buf, PetscInt n, ParticleView *G)
+{
+  PetscInt off = 0;
+  for (PetscInt i = 0; i < halo->nsfield; i++) {
+    const ParticleField *f = &SPHParticleFields[halo->sfield[i]];
+    PetscReal           *a = (PetscReal *)ParticleFieldArray(G, f);
+    const PetscInt       ns = halo->nstate;
+    if (f->bs == 2)
+      for (PetscInt g = 0; g < n; g++) {
+        a[2 * g]     = buf[ns * g + off];
+        a[2 * g + 1] = buf[ns * g + off + 1];
+      }
+    else
+      for (PetscInt g = 0; g < n; g++)
+        for (PetscInt b = 0; b < f->bs; b++) a[f->bs * g + b] = buf[ns * g + off + b];
+    off += f->bs;
   }
 }
 
@@ -101,7 +148,8 @@ static void Offsets(const Halo *halo, PetscInt soff[10], PetscInt roff[10])
 
 /* The packed records to the neighbours (by direction, as counted in nsend/nrecv) and the received ones unpacked
    into the ghost view; tags from base. */
-static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base)
+/* The packed records of rec bytes each, sbuf by direction to rbuf by direction (tags base + direction). */
+static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base, size_t rec)
 {
   PetscInt    soff[10], roff[10];
   MPI_Request req[16];
@@ -111,14 +159,13 @@ static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base)
   Offsets(halo, soff, roff);
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
-    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nrecv[k] * halo->recsize), MPI_BYTE, dec->nb[k], base + 8 - k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * rec, (PetscMPIInt)((size_t)halo->nrecv[k] * rec), MPI_BYTE, dec->nb[k], base + 8 - k, halo->comm, &req[nreq++]));
   }
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
-    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * halo->recsize, (PetscMPIInt)((size_t)halo->nsend[k] * halo->recsize), MPI_BYTE, dec->nb[k], base + k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * rec, (PetscMPIInt)((size_t)halo->nsend[k] * rec), MPI_BYTE, dec->nb[k], base + k, halo->comm, &req[nreq++]));
   }
   PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
-  for (PetscInt g = 0; g < roff[9]; g++) UnpackRecord(halo, halo->rbuf + (size_t)g * halo->recsize, &halo->ghost, g);
   PetscFunctionReturn(0);
 }
 
@@ -188,7 +235,8 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P
   PetscCall(Reserve(&halo->rbuf, &halo->cap_recv, total, halo->recsize));
   halo->nghost = total;
   PetscCall(ReserveGhosts(halo, total));
-  PetscCall(SendRecords(halo, dec, 16));
+  PetscCall(SendRecords(halo, dec, 16, halo->recsize));
+  for (PetscInt g = 0; g < total; g++) UnpackRecord(halo, halo->rbuf + (size_t)g * halo->recsize, &halo->ghost, g);
   PetscFunctionReturn(0);
 }
 
@@ -198,8 +246,9 @@ PetscErrorCode HaloRefresh(Halo *halo, const Decomp *dec, const ParticleView *P)
 
   PetscFunctionBeginUser;
   for (int k = 0; k < 9; k++) nsent += halo->nsend[k];
-  for (PetscInt r = 0; r < nsent; r++) PackRecord(halo, P, halo->sidx[r], halo->sbuf + (size_t)r * halo->recsize);
-  PetscCall(SendRecords(halo, dec, 48));
+  PackState(halo, P, nsent, halo->sidx, (PetscReal *)halo->sbuf); /* the buffers hold a full record per ghost */
+  PetscCall(SendRecords(halo, dec, 48, (size_t)halo->nstate * sizeof(PetscReal)));
+  UnpackState(halo, (const PetscReal *)halo->rbuf, halo->nghost, &halo->ghost);
   PetscFunctionReturn(0);
 }
 
