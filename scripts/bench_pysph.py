@@ -11,7 +11,13 @@ newer numpy 2 and Cython 3 build a PySPH that crashes at its first step). At dx 
 PySPH 1.0b2 built that way crashes in its linked-list neighbour search on this machine (with --nnps sfc its time
 step collapses to 2e-6 s); at its default 0.03 m it runs, so that is the default here.
 
-  scripts/bench_pysph.py [--dx 0.03] [--bin build/sphwave] [--venv /tmp/pysph-venv] [--out bench/pysph]
+--scheme breaking runs both with the scheme of input/breaking.opts instead, alpha 0.01 and density diffusion 0.1
+on: PySPH's WCSPH with --alpha 0.01 --delta-sph (its delta-SPH term, delta 0.1), this code with the shipped scheme
+(no seed_scheme.opts: extrapolated walls, diffusion with its hydrostatic part) and -sph_alpha 0.01 -sph_delta 0.1.
+PySPH has no breaking-wave scene, so the dam break carries the comparison of the scheme's cost.
+
+  scripts/bench_pysph.py [--dx 0.03] [--scheme seed|breaking] [--bin build/sphwave] [--venv /tmp/pysph-venv]
+      [--out bench/pysph]
 """
 import argparse
 import os
@@ -29,6 +35,7 @@ ap.add_argument('--bin', default=os.path.join(ROOT, 'build', 'sphwave'))
 ap.add_argument('--venv', default='/tmp/pysph-venv')
 ap.add_argument('--out', default=os.path.join(ROOT, 'bench', 'pysph'))
 ap.add_argument('--pfreq', type=int, default=50)
+ap.add_argument('--scheme', choices=['seed', 'breaking'], default='seed')
 a = ap.parse_args()
 os.makedirs(a.out, exist_ok=True)
 py = os.path.join(a.venv, 'bin', 'python')
@@ -49,9 +56,12 @@ def front(T, Z):
 
 
 # PySPH: its own timer ("Run took"), its step count from the last output's iteration, its front from results.npz
-pdir = os.path.join(a.out, 'pysph')
-p = subprocess.run([py, example, '--dx', str(a.dx), '--alpha', '0.1', '--tf', '0.7', '--scheme', 'wcsph',
-                    '--no-openmp', '-d', pdir, '--pfreq', str(a.pfreq)], capture_output=True, text=True)
+pdir = os.path.join(a.out, f'pysph_{a.scheme}')
+ALPHA = '0.1' if a.scheme == 'seed' else '0.01'
+PYSPH_SCHEME = [] if a.scheme == 'seed' else ['--delta-sph', '--delta', '0.1']
+OURS = (['-options_file', os.path.join(ROOT, 'input', 'seed_scheme.opts')] if a.scheme == 'seed' else ['-sph_delta', '0.1'])
+p = subprocess.run([py, example, '--dx', str(a.dx), '--alpha', ALPHA, '--tf', '0.7', '--scheme', 'wcsph',
+                    '--no-openmp', '-d', pdir, '--pfreq', str(a.pfreq)] + PYSPH_SCHEME, capture_output=True, text=True)
 # its post-processing writes results.npz, then plots, which needs matplotlib in the venv: a failure after the
 # results are written is not one of the run
 if 'Run took' not in p.stdout or not os.path.exists(os.path.join(pdir, 'results.npz')):
@@ -64,17 +74,17 @@ steps_p = int(last[len('dam_break_2d_'):-4])
 fp = front(res['t'], res['x_max'])
 
 # this code
-sdir = os.path.join(a.out, 'sphwave')
+sdir = os.path.join(a.out, f'sphwave_{a.scheme}')
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
 subprocess.run([a.bin, '-scene', 'dambreak', '-dambreak_width', '1', '-dambreak_height', '2', '-tank_length', '4',
-                '-tank_height', '4', '-sph_dx', str(a.dx), '-options_file', os.path.join(ROOT, 'input', 'seed_scheme.opts'),
-                '-sph_alpha', '0.1', '-sph_tfinal', '0.7', '-output_interval', '0', '-output_diag_interval', '0.01',
+                '-tank_height', '4', '-sph_dx', str(a.dx)] + OURS + [
+                '-sph_alpha', ALPHA, '-sph_tfinal', '0.7', '-output_interval', '0', '-output_diag_interval', '0.01',
                 '-output_dir', sdir, '-quiet'], check=True, env=env, capture_output=True)
 s = sphout.summary(sdir)
 fr = sphout.read_csv(os.path.join(sdir, 'front.csv'))
 fs = front(fr['T'], fr['Z'])
 ts = s['wall_seconds']
-print(f'dx {a.dx} m, to t = 0.7 s, alpha 0.1, 1 core')
+print(f'dx {a.dx} m, to t = 0.7 s, alpha {ALPHA}' + (', density diffusion 0.1' if a.scheme == 'breaking' else '') + ', 1 core')
 print(f'PySPH 1.0b2   {nf:6d} fluid  {steps_p:6d} steps  {tp:7.2f} s  {nf * steps_p / tp / 1e6:5.2f} M/s  front {fp:+.1f} %')
 print(f'sphwave       {s["fluid_particles"]:6d} fluid  {s["steps"]:6d} steps  {ts:7.2f} s  '
       f'{s["fluid_particle_steps_per_second"] / 1e6:5.2f} M/s  front {fs:+.1f} %  (sums: {s["pair_sums"]})')

@@ -7,7 +7,10 @@
    2-rank run: the halo's cost per ghost and message (SPHHalo time over ghosts and messages, -log_view).
 2. Checks the model's counts against the runs: ghosts per rank (summary.json) against 2 r_g (d + wall rows) / dx^2
    per cut, r_g = 2h + skin h (the halo radius), and halo messages per step (-log_view) against
-   2 evaluations x 2 messages (count, data) x neighbours.
+   (2 evaluations + 1 / -sph_list_steps) x neighbours: while the pair list serves, an evaluation refreshes the same
+   ghosts (one message to each neighbour), and at least every -sph_list_steps steps the ghosts are found again
+   (counts, then data: one more message); still water lists no oftener. Without a list (-sph_list_skin 0) every
+   evaluation finds them: 4 messages per step and neighbour.
 3. Predicts, for a long flume split along its length (slabs, 2 neighbours) and a square deep tank split in both
    directions (p x p ranks, 8 neighbours), at 1 M and 100 M particles: owned and ghost particles per rank,
    messages and bytes per step, the halo's share of a step, and the rank count where the halo costs as much as the
@@ -76,6 +79,8 @@ for np_ in (1, 2, 4):
 
 s1 = runs[1]['s']
 par = s1['parameters']
+# messages per step to each neighbour (see 2. above)
+per_nb = 2 + 1 / par['list_steps'] if par.get('list_skin', 0) > 0 else 4
 h, skin, rows = par['h'], par['skin'], par['wall_rows']
 rg = 2 * h + skin * h  # the halo radius: 2h plus half the cell slack 2h skin
 n1 = s1['fluid_particles'] + s1['boundary_particles']
@@ -105,7 +110,7 @@ for np_, r in runs.items():
     pred = cuts * per_cut
     meas = s.get('ghosts', 0)
     msgs = r['ev'].get('SPHHalo', {}).get('mess', 0) / STEPS
-    pred_msgs = 2 * 2 * 2 * cuts  # 2 evaluations x (count + data) x 2 directions per cut
+    pred_msgs = round(per_nb * 2 * cuts, 2)  # both directions of each cut
     print(f'  np {np_} ({s["rank_grid"][0]} x {s["rank_grid"][1]}): ghosts {meas} against {pred:.0f} predicted '
           f'({100 * (meas / pred - 1) if pred else 0:+.1f} %); halo messages per step {msgs:.1f} against {pred_msgs}')
     rows_out.append(dict(kind='check', ranks=np_, ghosts=meas, ghosts_model=round(pred), messages=msgs, messages_model=pred_msgs))
@@ -134,21 +139,21 @@ for N in (1e6, 1e8):
             break
         own = N / P
         gh = 2 * rg / DX * (D + rows)
-        msgs = 2 * 2 * 2
+        msgs = round(per_nb * 2, 2)
         nb = gh * rec * 2
         s_, h_ = step_cost(own, gh, msgs, nb)
         p = math.sqrt(P)
         side = math.sqrt(N) / p
         gh2 = 4 * rg / DX * side + 4 * (rg / DX) ** 2
-        msgs2 = 2 * 2 * 8
+        msgs2 = round(per_nb * 8, 2)
         s2, h2 = step_cost(side * side, gh2, msgs2, gh2 * rec * 2)
         if even is None and h_ >= s_:
             even = P
         if even2 is None and h2 >= s2:
             even2 = P
         sq = abs(p - round(p)) < 1e-9
-        print(f'    {P:7d} {own:10.0f} {gh:7.0f} {msgs:9d} {nb / 1e3:8.1f} {100 * h_ / (s_ + h_):9.1f}% | '
-              + (f'{side * side:10.0f} {gh2:7.0f} {msgs2:9d} {gh2 * rec * 2 / 1e3:8.1f} {100 * h2 / (s2 + h2):9.1f}%' if sq else '  (not a square)'))
+        print(f'    {P:7d} {own:10.0f} {gh:7.0f} {msgs:9.1f} {nb / 1e3:8.1f} {100 * h_ / (s_ + h_):9.1f}% | '
+              + (f'{side * side:10.0f} {gh2:7.0f} {msgs2:9.1f} {gh2 * rec * 2 / 1e3:8.1f} {100 * h2 / (s2 + h2):9.1f}%' if sq else '  (not a square)'))
         pred_rows.append(dict(particles=N, layout='flume slabs', ranks=P, owned=round(own), ghosts=round(gh), messages=msgs,
                               kB=nb / 1e3, halo_share=h_ / (s_ + h_)))
         if sq:
