@@ -593,10 +593,16 @@ PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len)
     PetscCall(PetscSNPrintf(advice, sizeof(advice), "The time step is too large or the pressure too noisy: %s, raise the sound speed (-sph_bcoef, now %g) or add density diffusion (-sph_delta 0.1, now %g)", cfl, (double)par->bcoef, (double)par->delta));
     break;
   case SPH_FAULT_LEAK:
-  case SPH_FAULT_OUTSIDE:
+  case SPH_FAULT_OUTSIDE: {
+    /* spacings the particle's last step moved it: a time step too large throws particles through a wall in a few
+       steps (0.15 a step in the stress test), while a slow one seeping in (0.003 a step in the dam break's late
+       sloshing at dx 0.001 m) is not kept out by a smaller step (it failed sooner at -sph_cfl 0.2 than at 0.3) */
+    const PetscReal move = PetscSqrtReal(f->v[0] * f->v[0] + f->v[1] * f->v[1]) * sim->dt / par->dx;
     what = f->cause == SPH_FAULT_LEAK ? "went through a solid" : "left the cell grid through a wall, the bed or the roof";
-    PetscCall(PetscSNPrintf(advice, sizeof(advice), "Particles penetrating the boundary mean the time step is too large (Dalrymple & Knio 2001): %s", cfl));
-    break;
+    if (f->cause == SPH_FAULT_LEAK && move < 0.02)
+      PetscCall(PetscSNPrintf(advice, sizeof(advice), "Its last step moved it %.2g of a spacing, so a smaller time step will not keep it out: the %s walls' pressure, low where the water is shallow and slow, did not repel a slow particle%s", (double)move, par->boundary_extrapolate ? "extrapolated" : "dynamic", par->boundary_extrapolate ? " (the seed's dynamic walls, -sph_boundary_extrapolate false, kept the dam break at dx 0.001 m out of its walls to 1.2 s)" : ""));
+    else PetscCall(PetscSNPrintf(advice, sizeof(advice), "Particles penetrating the boundary mean the time step is too large (Dalrymple & Knio 2001): %s", cfl));
+  } break;
   default: break;
   }
   PetscCall(PetscSNPrintf(msg, len, "The run failed at step %" PetscInt_FMT ", t = %.6g s: %s particle %" PetscInt64_FMT " at (%.6g, %.6g) m, velocity (%.3g, %.3g) m/s, density %.6g kg/m^3, %s%s. %s.", f->step, (double)f->t, f->kind == SPH_KIND_FLUID ? "fluid" : "boundary", f->gid, (double)f->x[0], (double)f->x[1], (double)f->v[0], (double)f->v[1], (double)f->rho, what, detail, advice));
