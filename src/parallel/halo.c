@@ -99,7 +99,7 @@ static void PackState(const Halo *halo, const ParticleView *P, PetscInt n, const
   }
 }
 
-/* The state fields of ghosts 0..n) from their records. */
+/* The state fields of ghosts [0..n) from their records. */
 static void UnpackState(const Halo *halo, const PetscReal *buf, PetscInt n, ParticleView *G)
 {
   PetscInt off = 0;
