@@ -48,7 +48,7 @@ typedef struct Sim {
   PetscInt    list_age;           /* steps that began on the pair list since it was listed */
   PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
   PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
-  PetscReal   work;               /* this rank's work per evaluation on its last neighbours (RankWork) */
+  PetscReal   work;               /* this rank's work per evaluation on its last neighbours (BuildNeighbours) */
   PetscReal   work_sum, work_max_sum; /* this rank's and the largest rank's work summed over the steps of this run */
   CheckpointOptions ckpt;         /* -checkpoint_*, -restart */
   RunCounters run;                /* the run loop's output counters, carried by checkpoints */

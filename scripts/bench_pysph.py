@@ -12,8 +12,8 @@ PySPH 1.0b2 built that way crashes in its linked-list neighbour search on this m
 step collapses to 2e-6 s); at its default 0.03 m it runs, so that is the default here.
 
 --scheme breaking runs both with the scheme of input/breaking.opts instead, alpha 0.01 and density diffusion 0.1
-on: PySPH's WCSPH with --alpha 0.01 --delta-sph (its delta-SPH term, delta 0.1), this code with the shipped scheme
-(no seed_scheme.opts: extrapolated walls, diffusion with its hydrostatic part) and -sph_alpha 0.01 -sph_delta 0.1.
+on: PySPH's WCSPH with --alpha 0.01 --delta-sph (its delta-SPH term, delta 0.1), this code with the default scheme as
+breaking.opts runs it (no seed_scheme.opts: walls by continuity, diffusion with its hydrostatic part) and -sph_alpha 0.01 -sph_delta 0.1.
 PySPH has no breaking-wave scene, so the dam break carries the comparison of the scheme's cost.
 
   scripts/bench_pysph.py [--dx 0.03] [--scheme seed|breaking] [--bin build/sphwave] [--venv /tmp/pysph-venv]
