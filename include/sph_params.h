@@ -33,6 +33,9 @@ typedef struct {
   PetscBool delta_hydrostatic; /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */
   PetscBool reproducible; /* each sum one-sided in global-id order: bitwise the same at any rank count */
   PetscBool kgc;        /* kernel gradient correction in the momentum equation (Bonet & Lok); off: the seed */
+  PetscReal shift;      /* particle shifting coefficient A (sph_shift.h); 0: off, the seed's scheme */
+  PetscReal shift_fs;   /* its free-surface threshold on the smallest eigenvalue of M */
+  PetscBool shift_carry; /* a shifted particle takes the velocity and density of where it goes, to first order */
   /* boundaries */
   PetscInt  wall_rows;  /* rows of fixed boundary particles */
   PetscBool boundary_clamp; /* boundary density never below rho0 (DualSPHysics; off: the seed's scheme) */

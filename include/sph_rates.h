@@ -16,6 +16,8 @@ typedef struct {
   PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
   PetscInt   Wcap;
   PetscReal *wall; /* wall extrapolation: the density per slot (-sph_wall adami) */
+  PetscInt   Scap;
+  PetscReal *shift; /* particle shifting's sums, SPH_SHIFT_SUMS per slot (sph_shift.h; only with -sph_shift) */
   /* the reproducible mode (-sph_reproducible): global id per slot and one particle's sorted neighbours */
   PetscBool     ordered;
   PetscInt64   *gid;
@@ -42,6 +44,9 @@ void           SPHWallApply(SPHSlots *S, const CellList *cl);
 /* Kernel gradient correction L of the owned slots (-sph_kgc); ghosts' L must come from their owners
    (HaloUpdateSlots) before SPHComputeRates. */
 PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par);
+/* The particle-shifting sums (sph_iact_shift) of every owned fluid slot into S->shift, SPH_SHIFT_SUMS per slot, from the slots'
+   positions and densities as the last evaluation left them (its ghosts included): no halo exchange of its own. */
+PetscErrorCode SPHComputeShift(SPHSlots *S, const CellList *cl, const SPHParams *par);
 /* Pressure of every slot from the equation of state, then the rates: complete for owned slots (pressure and
    viscous parts, no body force; f only enters the hydrostatic part of the diffusion). */
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);

@@ -61,7 +61,7 @@ typedef struct Sim {
 
 /* PetscLogEvents of the phases, registered once (SimRegisterEvents). */
 typedef struct {
-  PetscLogEvent lay, migrate, halo, celllist, rates, integrate, output, checkpoint;
+  PetscLogEvent lay, migrate, halo, celllist, rates, shift, integrate, output, checkpoint;
 } SimEvents;
 extern SimEvents SimLogEvents;
 PetscErrorCode   SimRegisterEvents(void);

@@ -150,6 +150,17 @@ add_test(NAME flume_still_gap COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_ga
          --bed 0.02,0.18 --tol 0.1)
 set_tests_properties(flume_still_gap PROPERTIES LABELS quick FIXTURES_REQUIRED flst TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
+# Particle shifting (-sph_shift 2) in the same still water, 4 s: the surface stays where it was within a quarter
+# spacing at both gauges in both conventions, the forces stay hydrostatic and the beach holds the water as close.
+# The surface treatment is what keeps it: shifting the surface particles freely too (-sph_shift_fs 0.2) lifts
+# the top particles off the water and fails the gauges.
+add_test(NAME flume_still_shift_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} ${FLUME_STILL} -sph_shift 2 -sph_tfinal 4.0 -measure_interval 0.01 -output_interval 2 -output_dir ${RUNDIR}/flume_still_shift)
+add_test(NAME flume_still_shift_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNDIR}/flume_still_shift)
+add_test(NAME flume_still_shift_gap COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_gap.py ${RUNDIR}/flume_still_shift --bed 0.02,0.18 --tol 0.1)
+set_tests_properties(flume_still_shift_np2 PROPERTIES PROCESSORS 2 LABELS quick FIXTURES_SETUP flsh TIMEOUT 600)
+set_tests_properties(flume_still_shift_check flume_still_shift_gap PROPERTIES LABELS quick FIXTURES_REQUIRED flsh TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+
 # The walls in still water (the default -sph_wall adami): a 1:10 beach that emerges at x 2.55 m, a rectangle on the
 # bed and a triangle above it; every probe on a surface (the left wall, the tank's corner, the bed, the rectangle's
 # faces, top and corners, the triangle's faces and tip, the beach from its toe up) reads rho0 g (H - y) within
@@ -191,7 +202,7 @@ set_tests_properties(flume_ranks_compare PROPERTIES LABELS quick FIXTURES_REQUIR
 
 # -sph_reproducible: the particle state bit for bit the same at 1, 2, 3 and 4 ranks over 2000 dam-break steps
 # (diffusion, viscosity, extrapolated walls), and at 1 and 3 ranks over 200 steps of the flume above (a moving
-# piston, a beach, obstacles and the kernel correction of -sph_kgc).
+# piston, a beach, obstacles, the kernel correction of -sph_kgc and particle shifting).
 add_test(NAME reproducible_dambreak COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.py
          ${SPHWAVE} ${RUNDIR}/reproducible_dambreak --ranks 1,2,3,4 --steps 2000)
 set_tests_properties(reproducible_dambreak PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
@@ -204,7 +215,7 @@ add_test(NAME simd_loop COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TES
          ${SPHWAVE} ${RUNDIR}/simd_loop --compare simd --ranks 1,2 --steps 1500)
 set_tests_properties(simd_loop PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME reproducible_flume COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.py
-         ${SPHWAVE} ${RUNDIR}/reproducible_flume --ranks 1,3 --steps 200 --opts none --options ${FLUME_RANKS} -sph_kgc)
+         ${SPHWAVE} ${RUNDIR}/reproducible_flume --ranks 1,3 --steps 200 --opts none --options ${FLUME_RANKS} -sph_kgc -sph_shift 2)
 set_tests_properties(reproducible_flume PROPERTIES PROCESSORS 2 LABELS quick TIMEOUT 600)
 
 # Solitary wave by Goring's piston (H/d = 0.2, d/dx = 20): crest speed within 3 % of sqrt(g(d + H)), height

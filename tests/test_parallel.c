@@ -7,6 +7,7 @@
 #include "sph_sim.h"
 #include "sph_pairloop.h"
 #include "sph_eos.h"
+#include "sph_shift.h"
 
 static PetscBool AllTrue(PetscBool ok)
 {
@@ -275,6 +276,25 @@ START_TEST(rates_match_all_pairs)
     }
     ck_assert_msg(AllTrue(nbad == 0), "kernel %s, variant visc %d diff %d kgc %d wall extrapolation %d loop %s: %" PetscInt_FMT " of %" PetscInt_FMT " particles differ from the all-pairs sum", SPHKernelNames[par.kernel], visc, diff, kgc, extrap, loop == 0 ? "cells" : (loop == 1 ? "listed" : "vector4"), nbad, nchecked);
     ck_assert_msg(AllTrue(gscale[1] > 0 && gscale[0] > 0 && !PetscIsInfOrNanReal(gscale[0] + gscale[1] + gscale[2] + gscale[3])), "the sums were all zero or not finite");
+    if (variant % 12 == 0) { /* particle shifting's sums (-sph_shift) by the same loop, of every owned fluid particle */
+      PetscInt sbad = 0;
+      ck_assert(SPHComputeShift(&S, &cl, &par) == 0);
+      for (PetscInt q = 0; q < n; q++) {
+        const PetscInt   i = gidx[q];
+        const PetscReal *got = &S.shift[SPH_SHIFT_SUMS * cl.slot[q]];
+        PetscReal        want[SPH_SHIFT_SUMS] = {0}, scratch[SPH_SHIFT_SUMS];
+        const PetscReal  fi[3] = {ref[i].vx, ref[i].vy, ref[i].rho};
+        if (ref[i].kind != SPH_KIND_FLUID) continue;
+        for (PetscInt j = 0; j < N; j++) {
+          const PetscReal dx = pos[2 * i] - pos[2 * j], dy = pos[2 * i + 1] - pos[2 * j + 1], r2 = dx * dx + dy * dy;
+          const PetscReal fj[3] = {ref[j].vx, ref[j].vy, ref[j].rho};
+          if (j != i && r2 < rc * rc) sph_iact_shift(sph_kern_f((int)par.kernel, PetscSqrtReal(r2), h), dx, dy, ref[i].m / ref[i].rho, ref[j].m / ref[j].rho, ref[j].kind == SPH_KIND_FLUID, fi, fj, want, scratch);
+        }
+        for (int c = 0; c < SPH_SHIFT_SUMS; c++)
+          if (!(PetscAbsReal(got[c] - want[c]) <= 1e-10 * (1.0 + PetscAbsReal(want[c])) * (c < 2 ? 1.0 / h : (c < 5 ? 1.0 : 1e3 / h)))) { sbad++; break; }
+      }
+      ck_assert_msg(AllTrue(sbad == 0), "kernel %s, shifting sums, wall extrapolation %d loop %d: %" PetscInt_FMT " particles differ from the all-pairs sum", SPHKernelNames[par.kernel], extrap, loop, sbad);
+    }
   }
   free(wall); free(fw);
   free(all); free(pos); free(L); free(x); free(v); free(rho); free(m); free(kind); free(gidx);

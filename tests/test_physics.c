@@ -1,4 +1,5 @@
-/* Unit tests of the pure physics: kernel (eq. 6), equation of state (eq. 5), predictor-corrector (eqs. 7-10). */
+/* Unit tests of the pure physics: kernel (eq. 6), equation of state (eq. 5), predictor-corrector (eqs. 7-10),
+   particle shifting. */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
@@ -8,6 +9,7 @@
 #include "sph_integrator.h"
 #include "sph_damping.h"
 #include "sph_health.h"
+#include "sph_shift.h"
 
 static double LatticeSum(double hc)
 {
@@ -127,6 +129,79 @@ START_TEST(wendland_kernel)
       ck_assert_msg(fabs(sph_kernel_f_r2(r * r, kf) - sph_wendland_f(r, h)) <= 1e-13 * fabs(sph_wendland_f(0.0, h)), "Wendland F at h = %g, r = %g", h, r);
   }
   ck_assert(sph_kernel_wall_share(SPH_KERNEL_WENDLAND, 2.0, 4) == 1.0 && sph_kernel_wall_share(SPH_KERNEL_WENDLAND, 2.0, 2) > 0.97);
+}
+END_TEST
+
+/* The shifting sums of particle (0, 0), displaced by (ex, ey), over a unit lattice i, j in [-6, 6] with j <= jtop
+   (a free surface at row jtop), h = 1.3, V = 1, each pair visited once as the pair loop does; every particle carries
+   the linear field (vx, vy, rho) = (0.3 x - 0.2 y, 0.1 x + 0.5 y, 1000 + 2 x - 3 y). */
+static void Field(double x, double y, double f[3])
+{
+  f[0] = 0.3 * x - 0.2 * y;
+  f[1] = 0.1 * x + 0.5 * y;
+  f[2] = 1000 + 2 * x - 3 * y;
+}
+static void ShiftSums(int jtop, double ex, double ey, double s[SPH_SHIFT_SUMS])
+{
+  double scratch[SPH_SHIFT_SUMS], fi[3], fj[3];
+  for (int k = 0; k < SPH_SHIFT_SUMS; k++) s[k] = 0;
+  Field(ex, ey, fi);
+  for (int i = -6; i <= 6; i++)
+    for (int j = -6; j <= jtop; j++) {
+      if (!i && !j) continue;
+      const double dx = ex - i, dy = ey - j, r = sqrt(dx * dx + dy * dy);
+      Field(i, j, fj);
+      if (r < 2.6) sph_iact_shift(sph_kernel_f(r, 1.3), dx, dy, 1.0, 1.0, 1, fi, fj, s, scratch);
+    }
+}
+
+/* Shifting moves a displaced particle back towards its lattice site inside the fluid, leaves an even lattice and a
+   lone particle alone, and at a free surface moves it only along the surface; inside the fluid the gradients
+   that carry its values are those of the linear field to 5 % raw, exactly once corrected by M^-1; the pair form gives j what a one-sided call from j
+   gives. */
+START_TEST(shift_displacement)
+{
+  double s[SPH_SHIFT_SUMS], dr[2], n[2];
+  ShiftSums(6, 0, 0, s); /* an even lattice */
+  sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
+  ck_assert_msg(fabs(dr[0]) < 1e-14 && fabs(dr[1]) < 1e-14, "even lattice: dr (%g, %g)", dr[0], dr[1]);
+  ck_assert_msg(fabs(sph_shift_surface(s, n) - 1.0) < 0.02, "inside the fluid the smallest eigenvalue is 1: %g", sph_shift_surface(s, n));
+  ShiftSums(6, 0.2, 0.1, s); /* displaced inside the fluid */
+  sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
+  ck_assert_msg(dr[0] * 0.2 + dr[1] * 0.1 < 0 && dr[0] < 0 && dr[1] < 0, "inside: dr (%g, %g) must point back to the site", dr[0], dr[1]);
+  {
+    double dr2[2];
+    sph_shift_displacement(4.0, 1.3, 1.0, 0.01, s, 0.75, dr2); /* linear in A |v| dt */
+    ck_assert(fabs(dr2[0] - 2 * dr[0]) < 1e-15 && fabs(dr2[1] - 2 * dr[1]) < 1e-15);
+  }
+  {
+    const double want[6] = {0.3, -0.2, 0.1, 0.5, 2, -3};
+    double       vx = 1, vy = 2, rho = 1000, d[2] = {0.01, -0.02};
+    for (int k = 0; k < 6; k++) ck_assert_msg(fabs(s[5 + k] - want[k]) < 0.05 * fabs(want[k]), "gradient %d: %g, not %g", k, s[5 + k], want[k]);
+    sph_shift_carry(s, d, &vx, &vy, &rho);
+    ck_assert_msg(fabs(vx - (1 + 0.003 + 0.004)) < 1e-12 && fabs(vy - (2 + 0.001 - 0.01)) < 1e-12 && fabs(rho - (1000 + 0.02 + 0.06)) < 1e-10, "carried (%g, %g, %g)", vx, vy, rho);
+  }
+  ShiftSums(0, 0.2, 0, s); /* on a flat free surface (row 0 the top), displaced along it */
+  {
+    const double lam = sph_shift_surface(s, n);
+    ck_assert_msg(lam > 0.35 && lam < 0.65 && fabs(n[1]) > 0.99, "flat surface: eigenvalue %g (about 1/2), normal (%g, %g)", lam, n[0], n[1]);
+  }
+  ck_assert_msg(fabs(s[1]) > 5 * fabs(s[0]), "the raw gradient points into the water: (%g, %g)", s[0], s[1]);
+  sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
+  ck_assert_msg(dr[0] < 0 && fabs(dr[0] * n[0] + dr[1] * n[1]) < 1e-12 * fabs(dr[0]) && fabs(dr[1]) < 0.05 * fabs(dr[0]), "surface: dr (%g, %g) must be along the surface, back to the site", dr[0], dr[1]);
+  ShiftSums(-1, 0.0, 0.3, s); /* a particle 1.3 spacings above the water: under 0.2, a splash */
+  sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
+  ck_assert_msg(sph_shift_surface(s, n) < 0.45, "above the surface: eigenvalue %g", sph_shift_surface(s, n));
+  for (int k = 0; k < SPH_SHIFT_SUMS; k++) s[k] = 0; /* alone */
+  sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
+  ck_assert(dr[0] == 0 && dr[1] == 0);
+  {
+    double       si[SPH_SHIFT_SUMS] = {0}, sj[SPH_SHIFT_SUMS] = {0}, ti[SPH_SHIFT_SUMS] = {0}, tj[SPH_SHIFT_SUMS] = {0};
+    const double dx = 0.7, dy = -0.4, F = sph_kernel_f(sqrt(dx * dx + dy * dy), 1.3), fi[3] = {0.1, -0.2, 1001}, fj[3] = {-0.3, 0.05, 998};
+    sph_iact_shift(F, dx, dy, 0.9, 1.1, 1, fi, fj, si, sj);
+    sph_iact_shift(F, -dx, -dy, 1.1, 0.9, 1, fj, fi, tj, ti);
+    for (int k = 0; k < SPH_SHIFT_SUMS; k++) ck_assert_msg(fabs(sj[k] - tj[k]) < 1e-12 && fabs(si[k] - ti[k]) < 1e-12, "pair form, entry %d", k);
+  }
 }
 END_TEST
 
@@ -262,6 +337,7 @@ int main(void)
   tcase_add_test(tc, precomputed_forms_agree);
   tcase_add_test(tc, kernel_wall_share);
   tcase_add_test(tc, wendland_kernel);
+  tcase_add_test(tc, shift_displacement);
   tcase_add_test(tc, eos_round_trip_and_sound_speed);
   tcase_add_test(tc, predictor_corrector_second_order);
   tcase_add_test(tc, damping_zone_profile);

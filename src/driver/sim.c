@@ -4,6 +4,7 @@
 #include "sph_sim.h"
 #include "sph_integrator.h"
 #include "sph_guard.h"
+#include "sph_shift.h"
 
 SimEvents SimLogEvents;
 
@@ -19,6 +20,7 @@ PetscErrorCode SimRegisterEvents(void)
   PetscCall(PetscLogEventRegister("SPHHalo", classid, &SimLogEvents.halo));
   PetscCall(PetscLogEventRegister("SPHCellList", classid, &SimLogEvents.celllist));
   PetscCall(PetscLogEventRegister("SPHRates", classid, &SimLogEvents.rates));
+  PetscCall(PetscLogEventRegister("SPHShift", classid, &SimLogEvents.shift));
   PetscCall(PetscLogEventRegister("SPHIntegrate", classid, &SimLogEvents.integrate));
   PetscCall(PetscLogEventRegister("SPHOutput", classid, &SimLogEvents.output));
   PetscCall(PetscLogEventRegister("SPHCheckpoint", classid, &SimLogEvents.checkpoint));
@@ -458,6 +460,17 @@ static PetscErrorCode PhaseCorrect(Sim *sim, PetscReal dt)
   PetscFunctionReturn(0);
 }
 
+/* Particle shifting's sums (-sph_shift) at the stage-n+1/2 positions, over the last evaluation's neighbours. */
+static PetscErrorCode PhaseShiftSums(Sim *sim)
+{
+  PetscFunctionBeginUser;
+  if (sim->par.shift <= 0) PetscFunctionReturn(0);
+  PetscCall(PetscLogEventBegin(SimLogEvents.shift, 0, 0, 0, 0));
+  PetscCall(SPHComputeShift(&sim->slots, &sim->cl, &sim->par));
+  PetscCall(PetscLogEventEnd(SimLogEvents.shift, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
 /* Room for one more leaver. */
 static PetscErrorCode PushLeaver(Sim *sim, PetscInt p)
 {
@@ -483,8 +496,8 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
   ParticleView       P;
   const DampingZone *zone = &sim->scene.damping;
   Scene             *sc   = &sim->scene;
-  const PetscBool    damp = zone->rate > 0;
-  PetscReal          vmax2 = 0;
+  const PetscBool    damp = zone->rate > 0, shift = sim->par.shift > 0;
+  PetscReal          vmax2 = 0, smax = 0;
   SPHGuard           guard;
   const PetscBool    guarded = sim->par.wall_guard && sc->nsolid > 0;
 
@@ -512,6 +525,15 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
       P.v[2 * p] *= f;
       P.v[2 * p + 1] *= f;
     }
+    if (shift) { /* after eq. 10, so the scheme's x and v are those of eqs. 7-10; its move counts in the drift bound */
+      const PetscReal *ss = &sim->slots.shift[SPH_SHIFT_SUMS * sim->cl.slot[p]];
+      PetscReal        dr[2];
+      sph_shift_displacement(sim->par.shift, sim->par.h, PetscSqrtReal(P.v[2 * p] * P.v[2 * p] + P.v[2 * p + 1] * P.v[2 * p + 1]), dt, ss, sim->par.shift_fs, dr);
+      P.x[2 * p] += dr[0];
+      P.x[2 * p + 1] += dr[1];
+      if (sim->par.shift_carry) sph_shift_carry(ss, dr, &P.v[2 * p], &P.v[2 * p + 1], &P.rho[p]);
+      smax = PetscMax(smax, (dr[0] * dr[0] + dr[1] * dr[1]) / (dt * dt));
+    }
     if (guarded) {
       const PetscReal ox = P.x[2 * p], oy = P.x[2 * p + 1], ov[2] = {P.v[2 * p], P.v[2 * p + 1]};
       if (sph_guard_point(&guard, &P.x[2 * p], &P.v[2 * p])) {
@@ -527,7 +549,7 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
     }
   }
   PetscCall(SimRestoreParticles(sim, &P));
-  sim->vmax_prev = PetscSqrtReal(vmax2);
+  sim->vmax_prev = PetscSqrtReal(vmax2) + PetscSqrtReal(smax);
   PetscCall(PetscLogEventEnd(SimLogEvents.integrate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -598,6 +620,7 @@ PetscErrorCode SimStep(Sim *sim)
   PetscCall(PhasePredict(sim, dt));           /* eq. 8 */
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
   PetscCall(Evaluate(sim, t + 0.5 * dt, PETSC_FALSE)); /* rates at stage n+1/2 */
+  PetscCall(PhaseShiftSums(sim));             /* beyond the seed: -sph_shift */
   PetscCall(PhaseCorrect(sim, dt));           /* eq. 9 */
   PetscCall(PhaseFinish(sim, dt, t + dt, &worst, &cause)); /* eq. 10 */
   PetscCall(PhaseCheck(sim, worst, cause, t + dt));

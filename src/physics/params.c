@@ -29,6 +29,9 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY("-sph_delta", delta, SPH_PARAM_REAL, "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)"),
   ENTRY("-sph_delta_hydrostatic", delta_hydrostatic, SPH_PARAM_BOOL, "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)"),
   ENTRY("-sph_kgc", kgc, SPH_PARAM_BOOL, "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme"),
+  ENTRY("-sph_shift", shift, SPH_PARAM_REAL, "Particle shifting coefficient A (1), DualSPHysics' usual 2: after each step a fluid particle moves -A h |v| dt grad C down the concentration gradient (Skillen et al. 2013), only along the free surface near it; 0 is off (the seed's scheme)"),
+  ENTRY("-sph_shift_fs", shift_fs, SPH_PARAM_REAL, "Particle shifting's free surface (1): a particle whose smallest eigenvalue of sum_j V_j r_ji (x) grad W_ij (1 inside the fluid, 1/2 on a flat surface) is below this shifts only along the surface, above this + 0.2 freely"),
+  ENTRY("-sph_shift_carry", shift_carry, SPH_PARAM_BOOL, "A shifted particle takes the velocity and density of the place it moves to, to first order (f += dr . grad f over its fluid neighbours, Lind et al. 2012); false: it keeps its own, as DualSPHysics does"),
   ENTRY("-sph_wall_rows", wall_rows, SPH_PARAM_INT, "Rows of fixed boundary particles on every wall (1); default: as many as the kernel's support reaches into the wall from a fluid particle on its surface, ceil(2 hcoef) (3 at h = 1.3 dx, 4 at h = 2 dx): fewer leave the pressure gradient of the fluid next to the wall unbalanced, drawing it into the wall"),
   ENTRY("-sph_boundary_clamp", boundary_clamp, SPH_PARAM_BOOL, "Keep boundary-particle density at or above rho0, so walls never pull fluid in by tension (DualSPHysics' rule; off is the seed's scheme)"),
   ENTRY("-sph_max_density_dev", max_density_dev, SPH_PARAM_REAL, "The run stops with an error once a fluid particle's |rho/rho0 - 1| exceeds this (1): weakly compressible flow keeps it near 0.01, single particles reach 0.1 in an impact on a wall, a run at too large a time step passes 0.5"),
@@ -73,6 +76,9 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->wall_guard      = PETSC_TRUE;
   par->kgc             = PETSC_FALSE;
   par->reproducible    = PETSC_FALSE;
+  par->shift           = 0.0;
+  par->shift_fs        = 0.75;
+  par->shift_carry     = PETSC_TRUE;
   par->cfl             = 0.3;
   par->rebalance       = 1.05;
   par->max_density_dev = 0.2; /* an impact's peaks reach 0.1 (dam break on a wall, H/dx 60); a blow-up passes 0.5 */
@@ -126,6 +132,8 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCheck(par->alpha >= 0 && par->beta >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_alpha %g and -sph_beta %g must be >= 0", (double)par->alpha, (double)par->beta);
   PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must be in [0, 1] (usual 0.1)", (double)par->delta);
+  PetscCheck(par->shift >= 0 && par->shift <= 10.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_shift %g must be in [0, 10] (0: off; usual 2)", (double)par->shift);
+  PetscCheck(par->shift_fs >= 0.2 && par->shift_fs <= 0.8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_shift_fs %g must be in [0.2, 0.8] (usual 0.75)", (double)par->shift_fs);
   if (par->wall_rows == 0) par->wall_rows = (PetscInt)PetscCeilReal(2.0 * par->hcoef - 1e-9);
   PetscCheck(par->wall_rows >= 1 && par->wall_rows <= 8, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_wall_rows %" PetscInt_FMT " must be in [1, 8]", par->wall_rows);
   PetscCheck(par->rebalance == 0 || par->rebalance > 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_rebalance %g must be 0 (never) or > 1 (the largest rank's work over the mean)", (double)par->rebalance);

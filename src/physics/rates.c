@@ -3,6 +3,7 @@
 #include "sph_eos.h"
 #include "sph_pairloop.h"
 #include "sph_iact4.h"
+#include "sph_shift.h"
 
 PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
 {
@@ -10,6 +11,7 @@ PetscErrorCode SPHSlotsDestroy(SPHSlots *S)
   PetscCall(PetscFree(S->mem));
   PetscCall(PetscFree(S->L));
   PetscCall(PetscFree(S->wall));
+  PetscCall(PetscFree(S->shift));
   PetscCall(PetscFree(S->gid));
   PetscCall(PetscFree(S->nbr));
   PetscFunctionReturn(0);
@@ -271,6 +273,52 @@ PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHPa
     const PetscInt s = cl->slot[q];
     sph_correction_finish(&S->L[3 * s], c.G[s], &S->part[s], (int)par->kernel, par->h);
   }
+  PetscFunctionReturn(0);
+}
+
+typedef struct {
+  const SPHPart *part;
+  PetscReal     *s;
+  PetscReal      h;
+  int            kernel;
+} ShiftCtx;
+
+static inline __attribute__((always_inline)) void PairShift(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  ShiftCtx *c = (ShiftCtx *)ctx;
+  const SPHPart *a = &c->part[i], *b = &c->part[j];
+  const PetscReal fa[3] = {a->vx, a->vy, a->rho}, fb[3] = {b->vx, b->vy, b->rho};
+  sph_iact_shift(sph_kern_f(c->kernel, PetscSqrtReal(r2), c->h), dx, dy, a->m / a->rho, b->m / b->rho, a->kind == SPH_KIND_FLUID && b->kind == SPH_KIND_FLUID, fa, fb, &c->s[SPH_SHIFT_SUMS * i], &c->s[SPH_SHIFT_SUMS * j]);
+}
+
+static inline __attribute__((always_inline)) void OneSidedShift(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+{
+  ShiftCtx *c = (ShiftCtx *)ctx;
+  const SPHPart *a = &c->part[i], *b = &c->part[j];
+  const PetscReal fa[3] = {a->vx, a->vy, a->rho}, fb[3] = {b->vx, b->vy, b->rho};
+  PetscReal       unused[SPH_SHIFT_SUMS];
+  sph_iact_shift(sph_kern_f(c->kernel, PetscSqrtReal(r2), c->h), dx, dy, a->m / a->rho, b->m / b->rho, a->kind == SPH_KIND_FLUID && b->kind == SPH_KIND_FLUID, fa, fb, &c->s[SPH_SHIFT_SUMS * i], unused);
+}
+
+PetscErrorCode SPHComputeShift(SPHSlots *S, const CellList *cl, const SPHParams *par)
+{
+  ShiftCtx        c;
+  const PetscReal rc2 = 4.0 * par->h * par->h;
+
+  PetscFunctionBeginUser;
+  if (S->Scap < S->cap) {
+    PetscCall(PetscFree(S->shift));
+    S->Scap = S->cap;
+    PetscCall(PetscMalloc1(SPH_SHIFT_SUMS * S->Scap, &S->shift));
+  }
+  PetscCall(PetscArrayzero(S->shift, SPH_SHIFT_SUMS * S->Scap));
+  c.part   = S->part;
+  c.s      = S->shift;
+  c.h      = par->h;
+  c.kernel = (int)par->kernel;
+  if (S->ordered) CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, &c, OneSidedShift);
+  else if (cl->listed) CellListForEachListedPair(cl, rc2, &c, PairShift);
+  else CellListForEachPair(cl, rc2, &c, PairShift);
   PetscFunctionReturn(0);
 }
 
