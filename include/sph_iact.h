@@ -35,13 +35,16 @@ typedef struct {
 typedef struct {
   PetscReal h, eta2;              /* eta^2 = 0.01 h^2 */
   PetscReal alpha_c0[2], beta[2]; /* viscosity Pi = (-alpha c0 mu + beta mu^2) / rho_bar; [1] fluid-boundary pairs */
+  PetscReal nu4[2];               /* laminar viscosity: 4 nu; [1] fluid-boundary pairs */
   PetscReal dcoef, hydro[2];      /* diffusion: 2 delta h c0; rho0/c0^2 (-f) for the hydrostatic part */
   PetscReal hk[2];                /* its slope at the pair's density: hk[0] + hk[1] (rho_i + rho_j) (sph_diffusion.h) */
   PetscReal kf[6];                /* the kernel's constants: sph_kernel_f_r2 */
 } SPHIactConsts;
 
 /* One pair of eq. 4, dx = x_i - x_j, r2 = |dx|^2 < 4 h^2. visc, diff and kgc are compile-time constants at each
-   call site, so a variant without viscosity, diffusion or correction has none of their code. diff: 0 none,
+   call site, so a variant without viscosity, diffusion or correction has none of their code. visc: bit 1
+   Monaghan's Pi_ij, bit 2 the laminar term of Lo & Shao (2002), m_j 4 nu r.grad W / ((rho_i + rho_j)(r^2 + eta^2))
+   v_ij, on the uncorrected gradient as in DualSPHysics. diff: 0 none,
    1 Molteni-Colagrossi, 2 with Fourtakas' hydrostatic correction. Li, Lj: correction matrices (Lxx, Lxy, Lyy),
    read only with kgc. Boundary-boundary pairs contribute nothing (rigid walls). pi and pj carry sph_part_derive's
    values. */
@@ -61,8 +64,8 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   const PetscReal muij = c->h * vr / (r2 + c->eta2);
   PetscReal       P = pi->pr + pj->pr;
 
-  if (visc) { /* computed for every pair and kept for approaching ones: a select rather than a 50/50 branch */
-    const int       b  = pi->kind != SPH_KIND_FLUID || pj->kind != SPH_KIND_FLUID;
+  const int b = pi->kind != SPH_KIND_FLUID || pj->kind != SPH_KIND_FLUID;
+  if (visc & 1) { /* computed for every pair and kept for approaching ones: a select rather than a 50/50 branch */
     const PetscReal Pv = P + (-c->alpha_c0[b] * muij + c->beta[b] * muij * muij) * 2.0 / (rhoi + rhoj);
     P                  = sph_select(vr < 0, Pv, P);
   }
@@ -77,6 +80,13 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   ri->ay -= mj * P * Gy;
   rj->ax += mi * P * Gx;
   rj->ay += mi * P * Gy;
+  if (visc & 2) {
+    const PetscReal K = c->nu4[b] * F * r2 / ((rhoi + rhoj) * (r2 + c->eta2)); /* F < 0: v_i relaxes towards v_j */
+    ri->ax += mj * K * vx;
+    ri->ay += mj * K * vy;
+    rj->ax -= mi * K * vx;
+    rj->ay -= mi * K * vy;
+  }
   {
     const PetscReal amu = PetscAbsReal(muij);
     if (amu > ri->mu) ri->mu = amu;

@@ -54,7 +54,7 @@ static inline __attribute__((always_inline)) double sph4_hsum(__m256d v)
 }
 
 /* The rates of every listed pair closer than sqrt(rc2) into rate[] (zeroed by the caller), as
-   CellListForEachListedPair with sph_iact_rates(visc, diff, kgc = 0). part[] carries sph_part_derive's values. */
+   CellListForEachListedPair with sph_iact_rates(visc, diff, kgc = 0), visc its bits (1 artificial, 2 laminar). part[] carries sph_part_derive's values. */
 static inline __attribute__((always_inline)) void sph_rates_listed4(const CellList *cl, const SPHPart *part, SPHRate *rate, const SPHIactConsts *c, PetscReal rc2, const int visc, const int diff)
 {
   /* two halves of a slot's record: {vx, vy, rho, p} and {m, kind, pr, V} */
@@ -68,6 +68,7 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
   const __m256d    vh = _mm256_set1_pd(c->h), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   const __m256d    ac0f = _mm256_set1_pd(c->alpha_c0[0]), ac0b = _mm256_set1_pd(c->alpha_c0[1]);
   const __m256d    bf = _mm256_set1_pd(c->beta[0]), bb = _mm256_set1_pd(c->beta[1]);
+  const __m256d    nu4f = _mm256_set1_pd(c->nu4[0]), nu4b = _mm256_set1_pd(c->nu4[1]);
   const __m256d    dcoef = _mm256_set1_pd(c->dcoef), hyx = _mm256_set1_pd(c->hydro[0]), hyy = _mm256_set1_pd(c->hydro[1]);
   const __m256d    hk0 = _mm256_set1_pd(c->hk[0]), hk1 = _mm256_set1_pd(c->hk[1]);
   const int        wendland = c->kf[4] != 0.0; /* the Wendland C2 kernel's one piece instead of the spline's two */
@@ -123,7 +124,7 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
       const __m256d vr = sph4_fma(vx, dx, _mm256_mul_pd(vy, dy));
       const __m256d mu = _mm256_mul_pd(_mm256_mul_pd(vh, vr), ie);
       __m256d       P = _mm256_add_pd(pri, prj);
-      if (visc) {
+      if (visc & 1) {
         const __m256d al = sph4_sel(ff, ac0f, ac0b), be = sph4_sel(ff, bf, bb);
         const __m256d Pi = _mm256_mul_pd(_mm256_mul_pd(sph4_fma(_mm256_mul_pd(be, mu), mu, _mm256_mul_pd(_mm256_sub_pd(zero, al), mu)), two), _mm256_mul_pd(R, _mm256_mul_pd(rr, e)));
         P = sph4_sel(_mm256_cmp_pd(vr, zero, _CMP_LT_OQ), _mm256_add_pd(P, Pi), P);
@@ -135,7 +136,12 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
         di = sph4_fma(_mm256_mul_pd(w, _mm256_sub_pd(_mm256_sub_pd(rhoj, rhoi), dh)), Vj, di);
         dj = sph4_fma(_mm256_mul_pd(w, _mm256_add_pd(_mm256_sub_pd(rhoi, rhoj), dh)), Vi, dj);
       }
-      const __m256d PGx = _mm256_mul_pd(P, gx), PGy = _mm256_mul_pd(P, gy);
+      __m256d PGx = _mm256_mul_pd(P, gx), PGy = _mm256_mul_pd(P, gy);
+      if (visc & 2) { /* the laminar term, 1/(rho_i + rho_j) = R rr e, taken off the pressure's P grad W */
+        const __m256d K = _mm256_mul_pd(_mm256_mul_pd(sph4_sel(ff, nu4f, nu4b), _mm256_mul_pd(F, r2)), _mm256_mul_pd(ie, _mm256_mul_pd(R, _mm256_mul_pd(rr, e))));
+        PGx = sph4_fnma(K, vx, PGx);
+        PGy = sph4_fnma(K, vy, PGy);
+      }
       const __m256d amu = _mm256_and_pd(in, _mm256_and_pd(absmask, mu));
       sdrho = _mm256_add_pd(sdrho, di);
       sax   = sph4_fnma(mj, PGx, sax);

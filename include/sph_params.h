@@ -28,6 +28,7 @@ typedef struct {
   PetscReal H;          /* representative depth of the scene, m (derived) */
   PetscReal B, c0;      /* derived once the scene gives H */
   PetscReal alpha, beta;/* Monaghan artificial viscosity; both zero: the term is not computed */
+  PetscReal nu;         /* kinematic viscosity of the laminar term (Lo & Shao 2002), m^2/s; 0: not computed */
   PetscReal visc_boundary; /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
   PetscReal delta;      /* density diffusion (Molteni & Colagrossi); 0: off, the seed's scheme */
   PetscBool delta_hydrostatic; /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */

@@ -9,8 +9,8 @@ agree to --tol m.
   --compare simd  the listed sums four pairs at a time (-sph_simd true, summary.json "pair_sums": "vector4")
                   against the scalar loop (-sph_simd false), for the shipped scheme (viscosity, diffusion with
                   its hydrostatic part, extrapolated walls), the seed's scheme (inviscid, no diffusion, dynamic
-                  walls) and the plain diffusion (-sph_delta_hydrostatic false, alpha 0): every variant of the
-                  vector loop. A wrong or missed term departs by far more than round-off.
+                  walls), the plain diffusion (-sph_delta_hydrostatic false, alpha 0) and the laminar viscosity
+                  (-sph_nu 1e-3, alpha 0): every term of the vector loop. A wrong or missed term departs by far more than round-off.
 
 Usage: PYTHONPATH=scripts tests/check_loops_agree.py BIN OUTDIR [--compare list|simd] [--ranks 1,2]
        [--steps 1500] [--tol 1e-10]"""
@@ -41,8 +41,10 @@ if a.compare == 'list':
 else:
     seed = ['-options_file', os.path.join(root, 'input', 'seed_scheme.opts')]
     plain = ['-sph_delta_hydrostatic', 'false', '-sph_alpha', '0']
+    laminar = ['-sph_alpha', '0', '-sph_nu', '1e-3']
     cases = [(name, opts, ['-sph_simd', 'false'], ['-sph_simd', 'true'])
-             for name, opts in [('shipped scheme', []), ('seed scheme', seed), ('plain diffusion', plain)]]
+             for name, opts in [('shipped scheme', []), ('seed scheme', seed), ('plain diffusion', plain),
+                                ('laminar viscosity', laminar)]]
 
 
 def run(tag, np_, opts):

@@ -11,7 +11,7 @@ static void Params(SPHParams *par, PetscReal alpha, PetscReal visc_boundary)
 {
   memset(par, 0, sizeof(*par));
   par->dx = 0.01; par->h = 0.013; par->rho0 = 1000; par->gamma = 7; par->B = 1e5; par->c0 = 10;
-  par->alpha = alpha; par->beta = 0.1 * alpha; par->visc_boundary = visc_boundary; par->delta = 0.1;
+  par->alpha = alpha; par->beta = 0.1 * alpha; par->visc_boundary = visc_boundary; par->delta = 0.1; par->nu = 1e-3;
 }
 
 /* Particle i (fluid) moves at 1 m/s toward particle j (kind kj, at rest) one spacing away, both at rho0 so the
@@ -57,20 +57,16 @@ static void RandomPart(SPHPart *p, PetscInt kind)
 static void Variant(const SPHIactConsts *k, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, SPHRate *ri, SPHRate *rj, int v)
 {
   const PetscReal r2 = dx * dx + dy * dy;
-  switch (v) { /* visc, diff, kgc as compile-time constants, as in the rates' variant table */
-  case 0: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 0, 0); break;
-  case 1: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 0, 0); break;
-  case 2: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 1, 0); break;
-  case 3: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 1, 0); break;
-  case 4: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 2, 0); break;
-  case 5: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 2, 0); break;
-  case 6: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 0, 1); break;
-  case 7: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 0, 1); break;
-  case 8: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 1, 1); break;
-  case 9: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 1, 1); break;
-  case 10: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 0, 2, 1); break;
-  default: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 1, 2, 1); break;
+  /* visc (none, artificial, laminar, both), diff, kgc as compile-time constants, as in the rates' variant table */
+#define V(n, VISC, DIFF, KGC) \
+  case n: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, VISC, DIFF, KGC); break;
+  switch (v) {
+    V(0, 0, 0, 0) V(1, 1, 0, 0) V(2, 0, 1, 0) V(3, 1, 1, 0) V(4, 0, 2, 0) V(5, 1, 2, 0)
+    V(6, 0, 0, 1) V(7, 1, 0, 1) V(8, 0, 1, 1) V(9, 1, 1, 1) V(10, 0, 2, 1) V(11, 1, 2, 1)
+    V(12, 2, 0, 0) V(13, 3, 0, 0) V(14, 2, 2, 0) V(15, 3, 2, 0) V(16, 2, 0, 1) V(17, 3, 2, 1)
+  default: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 3, 1, 1); break;
   }
+#undef V
 }
 
 static int SameRate(const SPHRate *a, const SPHRate *b) { return a->drho == b->drho && a->ax == b->ax && a->ay == b->ay && a->mu == b->mu; }
@@ -87,7 +83,7 @@ START_TEST(pair_symmetric_equals_one_sided)
   srand(4242);
   Params(&par, 0.1, 0.5);
   SPHIactConstsSet(&par, f, &k);
-  for (int v = 0; v < 12; v++) {
+  for (int v = 0; v < 19; v++) {
     for (int trial = 0; trial < 200; trial++) {
       const PetscInt ki = trial % 3 == 2 ? SPH_KIND_BOUNDARY : SPH_KIND_FLUID, kj = trial % 3 == 1 ? SPH_KIND_MOVING : SPH_KIND_FLUID;
       SPHPart        pi, pj;
@@ -103,7 +99,47 @@ START_TEST(pair_symmetric_equals_one_sided)
       if (ri.ax != 0.1) changed++;
     }
   }
-  ck_assert_int_eq(changed, 12 * 200);
+  ck_assert_int_eq(changed, 19 * 200);
+}
+END_TEST
+
+/* The laminar term (Lo & Shao 2002) on a lattice in a shear flow u = U sin(k y), at rest in pressure: the SPH sum
+   is nu d2u/dy2 = -nu k^2 U sin(k y) at the particle where sin(k y) = 1, to a few per cent at 20 spacings a
+   wavelength, scales with nu, is zero across boundary pairs at -sph_visc_boundary 0, and absent with visc bit 2 off. */
+static PetscReal LaminarAx(PetscReal nu, PetscReal visc_boundary, PetscInt kind, int visc)
+{
+  SPHParams       par;
+  SPHIactConsts   k;
+  const PetscReal f[2] = {0, 0}, dx = 0.01, kw = 2 * M_PI / (20 * dx), U = 1.0, y0 = 0.5 * M_PI / kw;
+  SPHPart         pi = {U * sin(kw * y0), 0, 1000, 0, 1000 * dx * dx, SPH_KIND_FLUID, 0, 0};
+  SPHRate         ri = {0, 0, 0, 0}, scratch = {0, 0, 0, 0};
+
+  Params(&par, 0.0, visc_boundary);
+  par.nu = nu;
+  SPHIactConstsSet(&par, f, &k);
+  sph_part_derive(&pi);
+  for (int a = -3; a <= 3; a++)
+    for (int b = -3; b <= 3; b++) {
+      const PetscReal ddx = -a * dx, ddy = -b * dx, r2 = ddx * ddx + ddy * ddy; /* x_i - x_j */
+      SPHPart         pj  = {U * sin(kw * (y0 + b * dx)), 0, 1000, 0, 1000 * dx * dx, kind, 0, 0};
+      if ((a == 0 && b == 0) || r2 >= 4 * par.h * par.h) continue;
+      sph_part_derive(&pj);
+      if (visc == 2) sph_iact_rates(&k, &pi, &pj, NULL, NULL, ddx, ddy, r2, &ri, &scratch, 2, 0, 0);
+      else sph_iact_rates(&k, &pi, &pj, NULL, NULL, ddx, ddy, r2, &ri, &scratch, 0, 0, 0);
+    }
+  ck_assert_double_eq_tol(ri.ay, 0.0, 1e-12);
+  return ri.ax;
+}
+
+START_TEST(laminar_shear)
+{
+  const PetscReal nu = 1e-3, kw = 2 * M_PI / 0.2, exact = -nu * kw * kw;
+  const PetscReal ax = LaminarAx(nu, 1.0, SPH_KIND_FLUID, 2);
+  ck_assert_msg(fabs(ax / exact - 1) < 0.05, "laminar term %g against nu u'' = %g", (double)ax, (double)exact);
+  ck_assert_double_eq_tol(LaminarAx(2 * nu, 1.0, SPH_KIND_FLUID, 2), 2 * ax, 1e-9 * fabs(ax));
+  ck_assert_double_eq_tol(LaminarAx(nu, 0.0, SPH_KIND_FLUID, 2), ax, 1e-12); /* fluid pairs: the factor does not act */
+  ck_assert_double_eq_tol(LaminarAx(nu, 0.0, SPH_KIND_BOUNDARY, 2), 0.0, 1e-12);
+  ck_assert_double_eq_tol(LaminarAx(nu, 1.0, SPH_KIND_FLUID, 0), 0.0, 1e-12);
 }
 END_TEST
 
@@ -135,6 +171,7 @@ int main(int argc, char **argv)
   tcase_add_test(tc, visc_boundary_factor);
   tcase_add_test(tc, pair_symmetric_equals_one_sided);
   tcase_add_test(tc, boundary_pairs_skipped);
+  tcase_add_test(tc, laminar_shear);
   suite_add_tcase(s, tc);
   return CheckRunWithPetsc(&argc, &argv, s);
 }

@@ -368,7 +368,8 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
   PetscFunctionReturn(0);
 }
 
-/* Monaghan's criteria: force sqrt(h/|a|) and acoustic-viscous h/(c0 + max_j h|v_ij.r_ij|/r_ij^2), times the CFL.
+/* Monaghan's criteria: force sqrt(h/|a|) and acoustic-viscous h/(c0 + max_j h|v_ij.r_ij|/r_ij^2), times the CFL;
+   with the laminar term also 0.125 h^2/nu, its explicit diffusion limit.
    Both are decreasing in |a| and mu, also as rounded, so the smallest step over the particles comes from the largest
    mu and |a|^2: one division and two roots a rank rather than a particle, the same bits. */
 static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
@@ -390,6 +391,7 @@ static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
   sim->work_sum += sim->work;
   sim->work_max_sum -= gl[1];
   glob = gl[0] * sim->par.cfl;
+  if (sim->par.nu > 0) glob = PetscMin(glob, 0.125 * h * h / sim->par.nu); /* the laminar term's diffusion limit (Morris et al. 1997) */
   PetscCheck(glob > 0 && !PetscIsInfOrNanReal(glob), sim->comm, PETSC_ERR_FP, "Time step %g s at step %" PetscInt_FMT " is not positive and finite: the run has blown up", (double)glob, sim->step);
   if (sim->par.tfinal > sim->t && sim->t + glob > sim->par.tfinal) glob = sim->par.tfinal - sim->t;
   *dt = glob;

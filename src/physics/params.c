@@ -25,7 +25,8 @@ const SPHParamEntry SPHParamTable[] = {
   ENTRY(NULL, c0, SPH_PARAM_REAL, "sound speed (m/s)"),
   ENTRY("-sph_alpha", alpha, SPH_PARAM_REAL, "Artificial viscosity alpha (1); alpha = beta = 0 skips the term"),
   ENTRY("-sph_beta", beta, SPH_PARAM_REAL, "Artificial viscosity beta (1)"),
-  ENTRY("-sph_visc_boundary", visc_boundary, SPH_PARAM_REAL, "Factor in [0, 1] on the artificial viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls (no wall boundary layer)"),
+  ENTRY("-sph_nu", nu, SPH_PARAM_REAL, "Laminar viscosity: the kinematic viscosity (m^2/s, water 1e-6) of the term sum_j m_j 4 nu r_ij.grad W_ij v_ij / ((rho_i + rho_j)(r_ij^2 + eta^2)) of Lo & Shao (2002), beside or instead of alpha; 0 skips the term (the seed's scheme)"),
+  ENTRY("-sph_visc_boundary", visc_boundary, SPH_PARAM_REAL, "Factor in [0, 1] on the artificial and laminar viscosity between fluid and boundary particles (DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls (no wall boundary layer)"),
   ENTRY("-sph_delta", delta, SPH_PARAM_REAL, "Density diffusion delta of Molteni & Colagrossi (1), usual 0.1; 0 is off (the seed's scheme)"),
   ENTRY("-sph_delta_hydrostatic", delta_hydrostatic, SPH_PARAM_BOOL, "Subtract the hydrostatic density difference from the diffusion (Fourtakas et al. 2019)"),
   ENTRY("-sph_kgc", kgc, SPH_PARAM_BOOL, "Kernel gradient correction of the pressure gradient (Bonet & Lok 1999), against the dissipation of periodic waves; off is the seed's scheme"),
@@ -67,6 +68,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->g               = 9.81;
   par->alpha           = 0.1;
   par->beta            = 0.0;
+  par->nu              = 0.0;
   par->visc_boundary   = 1.0;
   par->delta           = 0.0;
   par->delta_hydrostatic = PETSC_TRUE;
@@ -130,6 +132,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   PetscCheck(par->bcoef > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_bcoef %g must be > 0", (double)par->bcoef);
   PetscCheck(par->g >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_g %g must be >= 0 m/s^2", (double)par->g);
   PetscCheck(par->alpha >= 0 && par->beta >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_alpha %g and -sph_beta %g must be >= 0", (double)par->alpha, (double)par->beta);
+  PetscCheck(par->nu >= 0 && par->nu <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_nu %g must be in [0, 1] m^2/s (water: 1e-6; 0 is off)", (double)par->nu);
   PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_delta %g must be in [0, 1] (usual 0.1)", (double)par->delta);
   PetscCheck(par->shift >= 0 && par->shift <= 10.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_shift %g must be in [0, 10] (0: off; usual 2)", (double)par->shift);

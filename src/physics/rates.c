@@ -88,6 +88,8 @@ void SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts 
   k->beta[0]     = par->beta;
   k->alpha_c0[1] = par->visc_boundary * k->alpha_c0[0];
   k->beta[1]     = par->visc_boundary * par->beta;
+  k->nu4[0]      = 4.0 * par->nu;
+  k->nu4[1]      = par->visc_boundary * k->nu4[0];
   k->dcoef       = 2.0 * par->delta * par->h * par->c0;
   k->hydro[0]    = -par->rho0 / (par->c0 * par->c0) * f[0];
   k->hydro[1]    = -par->rho0 / (par->c0 * par->c0) * f[1];
@@ -102,7 +104,8 @@ typedef struct {
   SPHIactConsts    k;
 } RatesCtx;
 
-/* One instantiation of the generic pair loop per (viscosity, diffusion, correction) variant. */
+/* One instantiation of the generic pair loop per (viscosity, diffusion, correction) variant; viscosity: none,
+   artificial (Pi_ij), laminar, both. */
 #define SPH_SUMS(NAME, VISC, DIFF, KGC) \
   static inline __attribute__((always_inline)) void Pair##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2) \
   { \
@@ -123,16 +126,28 @@ typedef struct {
   static void Ordered##NAME(const CellList *cl, const SPHSlots *S, PetscReal rc2, RatesCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSided##NAME); }
 SPH_SUMS(Inviscid, 0, 0, 0)
 SPH_SUMS(Viscous, 1, 0, 0)
+SPH_SUMS(Laminar, 2, 0, 0)
+SPH_SUMS(ViscousLaminar, 3, 0, 0)
 SPH_SUMS(InviscidMC, 0, 1, 0)
 SPH_SUMS(ViscousMC, 1, 1, 0)
+SPH_SUMS(LaminarMC, 2, 1, 0)
+SPH_SUMS(ViscousLaminarMC, 3, 1, 0)
 SPH_SUMS(InviscidMCH, 0, 2, 0)
 SPH_SUMS(ViscousMCH, 1, 2, 0)
+SPH_SUMS(LaminarMCH, 2, 2, 0)
+SPH_SUMS(ViscousLaminarMCH, 3, 2, 0)
 SPH_SUMS(InviscidK, 0, 0, 1)
 SPH_SUMS(ViscousK, 1, 0, 1)
+SPH_SUMS(LaminarK, 2, 0, 1)
+SPH_SUMS(ViscousLaminarK, 3, 0, 1)
 SPH_SUMS(InviscidMCK, 0, 1, 1)
 SPH_SUMS(ViscousMCK, 1, 1, 1)
+SPH_SUMS(LaminarMCK, 2, 1, 1)
+SPH_SUMS(ViscousLaminarMCK, 3, 1, 1)
 SPH_SUMS(InviscidMCHK, 0, 2, 1)
 SPH_SUMS(ViscousMCHK, 1, 2, 1)
+SPH_SUMS(LaminarMCHK, 2, 2, 1)
+SPH_SUMS(ViscousLaminarMCHK, 3, 2, 1)
 #undef SPH_SUMS
 
 #if SPH_HAVE_IACT4
@@ -140,10 +155,16 @@ SPH_SUMS(ViscousMCHK, 1, 2, 1)
     static void Sums4##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { sph_rates_listed4(cl, c->part, c->rate, &c->k, rc2, VISC, DIFF); }
 SPH_SUMS4(Inviscid, 0, 0)
 SPH_SUMS4(Viscous, 1, 0)
+SPH_SUMS4(Laminar, 2, 0)
+SPH_SUMS4(ViscousLaminar, 3, 0)
 SPH_SUMS4(InviscidMC, 0, 1)
 SPH_SUMS4(ViscousMC, 1, 1)
+SPH_SUMS4(LaminarMC, 2, 1)
+SPH_SUMS4(ViscousLaminarMC, 3, 1)
 SPH_SUMS4(InviscidMCH, 0, 2)
 SPH_SUMS4(ViscousMCH, 1, 2)
+SPH_SUMS4(LaminarMCH, 2, 2)
+SPH_SUMS4(ViscousLaminarMCH, 3, 2)
   #undef SPH_SUMS4
 #endif
 
@@ -349,15 +370,15 @@ const char *SPHRatesLoop(const SPHParams *par)
 
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
 {
-  static void (*const sums[2][2][3])(const CellList *, PetscReal, RatesCtx *) = {
-    {{SumsInviscid, SumsInviscidMC, SumsInviscidMCH}, {SumsViscous, SumsViscousMC, SumsViscousMCH}},
-    {{SumsInviscidK, SumsInviscidMCK, SumsInviscidMCHK}, {SumsViscousK, SumsViscousMCK, SumsViscousMCHK}}};
-  static void (*const ordered[2][2][3])(const CellList *, const SPHSlots *, PetscReal, RatesCtx *) = {
-    {{OrderedInviscid, OrderedInviscidMC, OrderedInviscidMCH}, {OrderedViscous, OrderedViscousMC, OrderedViscousMCH}},
-    {{OrderedInviscidK, OrderedInviscidMCK, OrderedInviscidMCHK}, {OrderedViscousK, OrderedViscousMCK, OrderedViscousMCHK}}};
+  static void (*const sums[2][4][3])(const CellList *, PetscReal, RatesCtx *) = {
+    {{SumsInviscid, SumsInviscidMC, SumsInviscidMCH}, {SumsViscous, SumsViscousMC, SumsViscousMCH}, {SumsLaminar, SumsLaminarMC, SumsLaminarMCH}, {SumsViscousLaminar, SumsViscousLaminarMC, SumsViscousLaminarMCH}},
+    {{SumsInviscidK, SumsInviscidMCK, SumsInviscidMCHK}, {SumsViscousK, SumsViscousMCK, SumsViscousMCHK}, {SumsLaminarK, SumsLaminarMCK, SumsLaminarMCHK}, {SumsViscousLaminarK, SumsViscousLaminarMCK, SumsViscousLaminarMCHK}}};
+  static void (*const ordered[2][4][3])(const CellList *, const SPHSlots *, PetscReal, RatesCtx *) = {
+    {{OrderedInviscid, OrderedInviscidMC, OrderedInviscidMCH}, {OrderedViscous, OrderedViscousMC, OrderedViscousMCH}, {OrderedLaminar, OrderedLaminarMC, OrderedLaminarMCH}, {OrderedViscousLaminar, OrderedViscousLaminarMC, OrderedViscousLaminarMCH}},
+    {{OrderedInviscidK, OrderedInviscidMCK, OrderedInviscidMCHK}, {OrderedViscousK, OrderedViscousMCK, OrderedViscousMCHK}, {OrderedLaminarK, OrderedLaminarMCK, OrderedLaminarMCHK}, {OrderedViscousLaminarK, OrderedViscousLaminarMCK, OrderedViscousLaminarMCHK}}};
   RatesCtx        c;
   const PetscReal rc2 = 4.0 * par->h * par->h;
-  const int       visc = par->alpha > 0 || par->beta > 0, diff = par->delta > 0 ? (par->delta_hydrostatic ? 2 : 1) : 0;
+  const int       visc = (par->alpha > 0 || par->beta > 0 ? 1 : 0) | (par->nu > 0 ? 2 : 0), diff = par->delta > 0 ? (par->delta_hydrostatic ? 2 : 1) : 0;
 
   PetscFunctionBeginUser;
   PetscCheck(!par->kgc || S->Lcap >= S->cap, PETSC_COMM_SELF, PETSC_ERR_ORDER, "-sph_kgc: SPHComputeCorrection must run before SPHComputeRates");
@@ -371,7 +392,7 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   c.L    = S->L;
   SPHIactConstsSet(par, f, &c.k);
 #if SPH_HAVE_IACT4
-  static void (*const sums4[2][3])(const CellList *, PetscReal, RatesCtx *) = {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH}, {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH}};
+  static void (*const sums4[4][3])(const CellList *, PetscReal, RatesCtx *) = {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH}, {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH}, {Sums4Laminar, Sums4LaminarMC, Sums4LaminarMCH}, {Sums4ViscousLaminar, Sums4ViscousLaminarMC, Sums4ViscousLaminarMCH}};
   if (par->simd && cl->listed && !S->ordered && !par->kgc) {
     sums4[visc][diff](cl, rc2, &c);
     PetscFunctionReturn(0);
