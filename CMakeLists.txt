@@ -7,7 +7,10 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_C_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+# The CPU the binary is built for: native (this machine) by default. On a cluster build for the compute nodes, e.g.
+# -DSPHWAVE_CPU=x86-64-v3 (AVX2: the vector loop of sph_iact4.h) or x86-64 (any: the scalar loop, the same scheme).
+set(SPHWAVE_CPU "native" CACHE STRING "Target CPU for -march: native, x86-64-v3, x86-64, or a site's CPU (e.g. znver3)")
+set(CMAKE_C_FLAGS_RELEASE "-O3 -march=${SPHWAVE_CPU} -DNDEBUG")
 add_compile_options(-Wall -Wextra)
 # M_PI and friends under -std=c11
 add_compile_definitions(_DEFAULT_SOURCE _POSIX_C_SOURCE=200809L)
@@ -53,6 +56,7 @@ add_library(sphcore STATIC
   src/io/snapshot.c
   src/io/output.c
   src/io/csv.c
+  src/io/files.c
   src/io/checkpoint.c
   src/driver/setup.c
   src/driver/sim.c
@@ -64,6 +68,12 @@ target_link_libraries(sphcore PUBLIC PkgConfig::PETSC PkgConfig::HDF5P MPI::MPI_
 
 add_executable(sphwave src/main.c)
 target_link_libraries(sphwave PRIVATE sphcore)
+
+# cmake --install build --prefix P: P/bin/sphwave, the scenes in P/share/sphwave/input, the scripts (set-up,
+# benchmarks, plots, cluster jobs) in P/share/sphwave/scripts; a cluster's module or a user's prefix.
+install(TARGETS sphwave RUNTIME DESTINATION bin)
+install(DIRECTORY input/ DESTINATION share/sphwave/input FILES_MATCHING PATTERN "*.opts")
+install(DIRECTORY scripts/ DESTINATION share/sphwave/scripts USE_SOURCE_PERMISSIONS PATTERN "__pycache__" EXCLUDE)
 
 include(CTest)
 if(BUILD_TESTING)

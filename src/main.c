@@ -2,6 +2,8 @@ static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Parti
                            "Run a scene with:  mpirun -n 2 sphwave -options_file input/breaking.opts [-option value ...]\n"
                            "Options are grouped as -sph_* (scheme), -tank_* and -<scene>_* (geometry), -output_* (files).\n\n";
 
+#include <errno.h>
+#include <stdio.h>
 #include <string.h>
 #include "sph_sim.h"
 #include "sph_probes.h"
@@ -52,11 +54,45 @@ static PetscBool TakeHelp(int *argc, char **argv)
   return found;
 }
 
+/* A mistyped -options_file is the commonest first error; PETSc would report it inside its banner, with every option
+   "left". Checked before PETSc starts (on MPI started here, finalized after PETSc): argv's index of the file name
+   that cannot be read, its errno in *err, or 0. */
+static int UnreadableOptionsFile(int argc, char **argv, int *err)
+{
+  for (int k = 1; k < argc; k++) {
+    FILE *f;
+    if (strcmp(argv[k], "-options_file")) continue;
+    if (k + 1 >= argc) {
+      *err = EINVAL;
+      return k;
+    }
+    f = fopen(argv[k + 1], "r");
+    if (!f) {
+      *err = errno;
+      return k + 1;
+    }
+    fclose(f);
+  }
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   PetscErrorCode  ierr;
   const PetscBool ours = TakeHelp(&argc, argv);
+  int             bad, err = 0, rank = 0;
 
+  if (MPI_Init(&argc, &argv) != MPI_SUCCESS) return 1;
+  bad = UnreadableOptionsFile(argc, argv, &err);
+  if (bad) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0) {
+      if (err == EINVAL) fprintf(stderr, "sphwave: error: -options_file needs a file name\n");
+      else fprintf(stderr, "sphwave: error: -options_file %s: cannot read it (%s)\n", argv[bad], strerror(err));
+    }
+    MPI_Finalize();
+    return 1;
+  }
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   if (ours) {
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s", help));
@@ -68,9 +104,11 @@ int main(int argc, char **argv)
   if (ierr && InputErrorRaised()) { /* the one line is printed: no banner, status 1 */
     (void)InputErrorExit(1, 5.0); /* an error of one rank ends all of them */
     (void)PetscFinalize();
+    MPI_Finalize();
     return 1;
   }
   if (ierr) return InputErrorExit((int)ierr, 5.0); /* PETSc's report of an internal fault is printed */
   PetscCall(PetscFinalize());
+  MPI_Finalize();
   return 0;
 }

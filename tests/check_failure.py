@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Runs a solver command that is built to fail and checks that it fails the way a user must see it: a non-zero
-exit, the expected cause in the error message, a last snapshot and the failure recorded in summary.json.
+exit, the expected cause in the error message, given once as the line "sphwave: error: The run failed ..." without
+PETSc's banner, a last snapshot and the failure recorded in summary.json.
 
   tests/check_failure.py OUTDIR --expect "went through a solid" -- mpirun -n 2 build/sphwave ... -output_dir OUTDIR
 """
@@ -25,7 +26,7 @@ out = run.stdout + run.stderr
 fails = []
 if run.returncode == 0:
     fails.append('the run exited 0')
-m = re.search(r'The run failed at step \d+, t = [^:]+: .*', out)
+m = re.search(r'^sphwave: error: The run failed at step \d+, t = [^:]+: .*', out, re.M)
 if not m:
     fails.append('no "The run failed at step ..." message')
 elif not re.search(a.expect, m.group(0)):
@@ -38,6 +39,8 @@ try:
         fails.append('summary.json records no matching failure')
 except (OSError, ValueError) as e:
     fails.append(f'no readable summary.json ({e})')
+if 'PETSC ERROR' in out or len(re.findall(r'^sphwave: error:', out, re.M)) != 1:
+    fails.append(f'the diagnosis is not one "sphwave: error:" line without PETSc\'s banner:\n{out[:3000]}')
 xmf = os.path.join(a.outdir, 'sphwave.xmf')
 snaps = re.findall(r'snap_\d+\.h5', open(xmf).read()) if os.path.exists(xmf) else []
 if not snaps or not os.path.exists(os.path.join(a.outdir, snaps[-1])):

@@ -35,7 +35,11 @@ CASES = [  # extra options, expected status, pattern that must be in the output,
       '-wavemaker_stroke', '0.09', '-beach_toe', '0.1'], 1, r"^sphwave: error: The wavemaker's stroke 0\.09 m would take the paddle to within 2h of the beach toe", False),
     (['-sph_cfl', '2', '-debug'], None, r'PETSC ERROR', True),
     (['-sph_max_density_dev', '0.001', '-dry_run'], None, r'-dry_run: The run failed at step \d+', True),  # no plan, and not status 0
-    (['-output_dir', os.path.join(os.path.abspath(__file__), 'out')], 1, r'^sphwave: error: mkdir\(.*\) failed: Not a directory', False),
+    (['-output_dir', os.path.join(os.path.abspath(__file__), 'out')], 1, r'^sphwave: error: -output_dir \S+/out: cannot create the directory \S+check_input\.py/out \(Not a directory\)', False),
+    (['-output_dir', '/proc/forbidden/out'], 1, r'^sphwave: error: -output_dir /proc/forbidden/out: cannot create the directory /proc/forbidden \(No such file or directory\)$', False),
+    (['-options_file', '/nonexistent.opts'], 1, r'^sphwave: error: -options_file /nonexistent\.opts: cannot read it \(No such file or directory\)$', False),
+    (['-options_file'], 1, r'^sphwave: error: -options_file needs a file name$', False),
+    (['-sph_max_density_dev', '0.001', '-output_dir', os.path.join(work, 'input_health')], 1, r'^sphwave: error: The run failed at step \d+, t = .* Last state: snapshot \d+ in ', False),
     (['-sph_dxx', '0.01', '-options_left'], 0, r'sphwave: warning: option -sph_dxx was not read by anything \(did you mean -sph_dx\?\)', True),
 ]
 fails = []

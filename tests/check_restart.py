@@ -9,6 +9,8 @@ paddle CSVs and snapshots all written):
       run never stopped;
   (f) that checkpoint continued into a new directory (a branch): the same final particles, and there every CSV
       holds its header and the uninterrupted run's rows after the checkpoint, the XDMF the snapshots after it;
+  (g) the checkpoint a finished run leaves at its end time, carried on with a later -sph_tfinal: within 1e-4
+      (relative) of the run made that long at once, with as many rows in every CSV and as many snapshots;
   (d) a run sent SIGTERM (to one rank, as a batch system does) and one sent SIGUSR1 (to mpirun, which forwards it)
       while stepping: exit status 0, the message naming the checkpoint, and the restart ends as (a).
 Each restarted run must have (a)'s snapshots (numbered without gap, each once in sphwave.xmf, at (a)'s times) and
@@ -129,7 +131,8 @@ if os.path.exists(ck):
         print(f'checkpoint: {os.path.getsize(ck)} bytes, t = {f.attrs["t"]:.6g} s, step {f.attrs["step"]}, '
               f'{f["particles/x"].shape[0]} particles, fields {sorted(f["particles"].keys())}')
     shutil.copytree(r2, r3)
-    run(2, r2, '-restart', ck)
+    ck = shutil.copy(ck, os.path.join(work, 'checkpoint_r2.h5'))  # the restart below ends with a checkpoint of its own
+    run(2, r2, '-restart', os.path.join(r2, 'checkpoint.h5'))
     compare(full, r2, 'restart at 2 ranks', True)
     run(3, r3, '-restart', os.path.join(r3, 'checkpoint.h5'))
     compare(full, r3, 'restart at 3 ranks', False)
@@ -156,6 +159,34 @@ if os.path.exists(ck):
     if not gb or gb != ga:
         fails.append(f'branch: sphwave.xmf lists snapshots {gb}, expected the uninterrupted run\'s after t = {tck:g} s: {ga}')
     print(f'branch from t = {tck:g} s into a new directory: snapshots {gb}, CSVs from the checkpoint\'s time')
+# (g) a finished run asked for checkpoints leaves one at its end time; carried on with -restart and a later
+# -sph_tfinal it ends as a run made that long at once, to the time-stepping error
+endck = os.path.join(full, 'checkpoint.h5')
+tend = None
+if os.path.exists(endck):
+    with h5py.File(endck, 'r') as f:
+        tend = float(f.attrs['t'])
+if tend is None or abs(tend - 0.3) > 1e-12:
+    fails.append(f'the finished run (-sph_tfinal 0.3, -checkpoint_interval 0.1) left no checkpoint at its end time (t = {tend})')
+else:
+    longer, at_once = os.path.join(work, 'longer'), os.path.join(work, 'at_once')
+    shutil.copytree(full, longer)
+    run(2, longer, '-restart', os.path.join(longer, 'checkpoint.h5'), '-sph_tfinal', '0.4')
+    run(2, at_once, '-sph_tfinal', '0.4')
+    # not to round-off: the finished run's last step was cut to land on 0.3 s, so the two step different times
+    # from there; the difference is the time-stepping error (measured 7e-6 of the largest density)
+    a, b = final(at_once), final(longer)
+    same = np.array_equal(a['GlobalID'], b['GlobalID'])
+    d = max(float(np.abs(a[k] - b[k]).max() / np.abs(a[k]).max()) for k in ('Coordinates', 'Density')) if same else 1.0
+    print(f'the finished run carried on to 0.4 s: final positions and densities within {d:.3g} (relative) of the run made that long at once')
+    if not same or d > 1e-4:
+        fails.append(f'the finished run carried on to 0.4 s: final particles {d:.3g} (relative) from the run made that long at once')
+    for path in sorted(glob.glob(os.path.join(at_once, '*.csv'))) + [os.path.join(at_once, 'sphwave.xmf')]:
+        other = os.path.join(longer, os.path.basename(path))
+        na = len(rows(path)) if path.endswith('.csv') else len(xmf_grids(at_once))
+        nb = (len(rows(other)) if path.endswith('.csv') else len(xmf_grids(longer))) if os.path.exists(other) else -1
+        if na != nb:
+            fails.append(f'the finished run carried on to 0.4 s: {os.path.basename(path)} holds {nb} rows or snapshots, the run made that long at once {na}')
 # (e) in the reproducible mode the restart at 3 ranks from a checkpoint written at 2 ends bitwise as the run never
 # stopped
 fullr, r3r = os.path.join(work, 'full_reproducible'), os.path.join(work, 'r3_reproducible')

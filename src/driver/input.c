@@ -9,9 +9,11 @@
 static PetscBool input_error = PETSC_FALSE;
 static MPI_Comm  exit_comm   = MPI_COMM_NULL; /* a duplicate of the world that only the exit's barrier uses */
 
+/* Errors whose message is the whole diagnosis for the user: bad input, and a run that failed its health check
+   (PETSC_ERR_NOT_CONVERGED) or blew up (PETSC_ERR_FP); PETSc's banner and traceback only with -debug. */
 static PetscBool IsInputError(PetscErrorCode n)
 {
-  return n == PETSC_ERR_ARG_WRONG || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_ARG_INCOMP || n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_FILE_READ || n == PETSC_ERR_FILE_WRITE || n == PETSC_ERR_FILE_UNEXPECTED
+  return n == PETSC_ERR_NOT_CONVERGED || n == PETSC_ERR_FP || n == PETSC_ERR_ARG_WRONG || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_ARG_INCOMP || n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_FILE_READ || n == PETSC_ERR_FILE_WRITE || n == PETSC_ERR_FILE_UNEXPECTED
            ? PETSC_TRUE
            : PETSC_FALSE;
 }

@@ -130,7 +130,16 @@ PetscErrorCode SimRun(Sim *sim)
     PetscBool       write;
     if (!measured) PetscCall(Measure(sim, &out, &pr, done));
     measured = PETSC_FALSE;
-    if (done) break;
+    if (done) {
+      /* a finished run asked for checkpoints leaves one at its end time, so that -restart with a later -sph_tfinal
+         carries it on (to the time-stepping error: its last step was cut to land on the end time); not at
+         -sph_max_steps */
+      if ((sim->ckpt.interval > 0 || sim->ckpt.wall > 0) && sim->t >= par->tfinal - 1e-12 * PetscMax(1.0, par->tfinal)) {
+        char path[PETSC_MAX_PATH_LEN];
+        PetscCall(Checkpoint(sim, &out, &pr, t0, path, sizeof(path)));
+      }
+      break;
+    }
     PetscCall(CheckpointDue(sim, &write, &sig));
     if (write) { /* only where the next step lists its pairs anew, as a run restarted here does; else a step later */
       PetscBool serves;

@@ -14,6 +14,7 @@
 #include "sph_sim.h"
 #include "sph_checkpoint.h"
 #include "sph_csv.h"
+#include "sph_files.h"
 
 #if !defined(PETSC_USE_REAL_DOUBLE)
   #error "checkpoint.c writes PetscReal as double"
@@ -214,29 +215,11 @@ static PetscErrorCode ReadText(MPI_Comm comm, const char *file, hid_t loc, hid_t
   PetscFunctionReturn(0);
 }
 
-/* mkdir -p, on rank 0 */
-static int MakeDirs(const char *path)
-{
-  char   tmp[PETSC_MAX_PATH_LEN];
-  size_t len = strlen(path);
-
-  if (len == 0 || len >= sizeof(tmp)) return -1;
-  memcpy(tmp, path, len + 1);
-  for (size_t i = 1; i <= len; i++)
-    if (tmp[i] == '/' || tmp[i] == 0) {
-      const char c = tmp[i];
-      tmp[i]       = 0;
-      if (mkdir(tmp, 0777) != 0 && errno != EEXIST) return -1;
-      tmp[i] = c;
-    }
-  return 0;
-}
-
 PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_t pathlen)
 {
   CheckpointOptions *ck = &sim->ckpt;
   ParticleView       P;
-  char               path[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN], prev[PETSC_MAX_PATH_LEN], *opts, csvnames[SPH_MAX_CSV * 64] = "";
+  char               path[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN], prev[PETSC_MAX_PATH_LEN], *opts, csvnames[SPH_MAX_CSV * 64] = "", failed[PETSC_MAX_PATH_LEN] = "";
   PetscInt64         nloc, off = 0, N, *slab, csvn = 0, nguarded = 0;
   long long          csvlen[SPH_MAX_CSV];
   PetscReal          vmax;
@@ -248,9 +231,9 @@ PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/checkpoint.h5", ck->dir));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s/checkpoint.h5.tmp", ck->dir));
   PetscCall(PetscSNPrintf(prev, sizeof(prev), "%s/checkpoint.prev.h5", ck->dir));
-  if (sim->rank == 0) err = MakeDirs(ck->dir);
+  if (sim->rank == 0) err = SPHMakeDirs(ck->dir, failed, sizeof(failed));
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, sim->comm));
-  PetscCheck(!err, sim->comm, PETSC_ERR_FILE_OPEN, "Cannot create -checkpoint_dir %s", ck->dir);
+  PetscCheck(!err, sim->comm, PETSC_ERR_FILE_OPEN, "-checkpoint_dir %s: cannot create the directory %s (%s)", ck->dir, failed, strerror(err));
   if (sim->rank == 0) { /* the CSV files as long as they are now: a restart cuts them back to this */
     const char *names[SPH_MAX_CSV];
     PetscInt    n;

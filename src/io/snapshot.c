@@ -3,6 +3,7 @@
 /* mkdir/stat are POSIX, not C11: request them explicitly because -std=c11 hides them in glibc. */
 #define _POSIX_C_SOURCE 200809L
 #include "snapshot.h"
+#include "sph_files.h"
 
 #include <errno.h>
 #include <hdf5.h>
@@ -53,31 +54,6 @@ static PetscErrorCode GrowBuffer(void **buf, size_t *cap, size_t n, size_t sz)
     PetscCall(PetscMalloc(ncap * sz, buf));
     *cap = ncap;
   }
-  PetscFunctionReturn(0);
-}
-
-/* mkdir -p: create every missing component of path; existing directories are fine. */
-static PetscErrorCode MkdirP(const char path[])
-{
-  char        tmp[PETSC_MAX_PATH_LEN];
-  size_t      len;
-  struct stat st;
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscStrncpy(tmp, path, sizeof(tmp)));
-  PetscCall(PetscStrlen(tmp, &len));
-  PetscCheck(len > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "Empty output directory name");
-  while (len > 1 && tmp[len - 1] == '/') tmp[--len] = '\0';
-  for (size_t i = 1; i <= len; i++) {
-    if (tmp[i] == '/' || tmp[i] == '\0') {
-      char c = tmp[i];
-      tmp[i] = '\0';
-      /* EEXIST covers both "already a directory" and "a file is in the way"; stat below tells them apart. */
-      if (mkdir(tmp, 0777) != 0 && errno != EEXIST) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "mkdir(%s) failed: %s", tmp, strerror(errno));
-      tmp[i] = c;
-    }
-  }
-  PetscCheck(stat(tmp, &st) == 0 && S_ISDIR(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Output path %s is not a directory", tmp);
   PetscFunctionReturn(0);
 }
 
@@ -233,6 +209,8 @@ PetscErrorCode SnapshotWriterCreate(MPI_Comm comm, const char dir[], SnapshotWri
 {
   SnapshotWriter sw;
   PetscErrorCode ierr0 = 0;
+  int            errno0 = 0;
+  char           failed[PETSC_MAX_PATH_LEN] = "";
 
   PetscFunctionBeginUser;
   /* PetscValidPointer lives in a private PETSc header in 3.18, so check by hand. */
@@ -251,11 +229,13 @@ PetscErrorCode SnapshotWriterCreate(MPI_Comm comm, const char dir[], SnapshotWri
   /* Only rank 0 touches the file system here; share its result so all ranks fail together instead of
      the others hanging in the next collective. */
   if (sw->rank == 0) {
-    ierr0 = MkdirP(sw->dir);
-    if (!ierr0) ierr0 = WriteXmfFile(sw); /* truncate: start an empty (but valid) collection */
+    errno0 = SPHMakeDirs(sw->dir, failed, sizeof(failed));
+    if (!errno0) ierr0 = WriteXmfFile(sw); /* truncate: start an empty (but valid) collection */
   }
+  PetscCallMPI(MPI_Bcast(&errno0, 1, MPI_INT, 0, sw->comm));
+  PetscCheck(!errno0, sw->comm, PETSC_ERR_FILE_OPEN, "-output_dir %s: cannot create the directory %s (%s)", dir, failed, strerror(errno0));
   PetscCallMPI(MPI_Bcast(&ierr0, 1, MPI_INT, 0, sw->comm));
-  PetscCheck(!ierr0, sw->comm, PETSC_ERR_FILE_OPEN, "Could not prepare output directory %s", dir);
+  PetscCheck(!ierr0, sw->comm, PETSC_ERR_FILE_OPEN, "-output_dir %s: cannot write %s/sphwave.xmf", dir, dir);
   PetscCallMPI(MPI_Barrier(sw->comm)); /* directory exists for everybody before any rank opens a file in it */
   *w = sw;
   PetscFunctionReturn(0);
