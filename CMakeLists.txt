@@ -60,6 +60,7 @@ add_library(sphcore STATIC
   src/io/checkpoint.c
   src/driver/setup.c
   src/driver/sim.c
+  src/driver/balance.c
   src/driver/run.c
   src/driver/input.c
   src/driver/plan.c)

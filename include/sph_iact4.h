@@ -12,28 +12,7 @@
 
 #if defined(__AVX2__)
   #include <immintrin.h>
-  #define SPH_HAVE_IACT4 1
-
-/* a where m is set, else b */
-static inline __attribute__((always_inline)) __m256d sph4_sel(__m256d m, __m256d a, __m256d b) { return _mm256_blendv_pd(b, a, m); }
-
-/* a b + c and c - a b, fused where the machine has FMA */
-static inline __attribute__((always_inline)) __m256d sph4_fma(__m256d a, __m256d b, __m256d c)
-{
-  #if defined(__FMA__)
-  return _mm256_fmadd_pd(a, b, c);
-  #else
-  return _mm256_add_pd(_mm256_mul_pd(a, b), c);
-  #endif
-}
-static inline __attribute__((always_inline)) __m256d sph4_fnma(__m256d a, __m256d b, __m256d c)
-{
-  #if defined(__FMA__)
-  return _mm256_fnmadd_pd(a, b, c);
-  #else
-  return _mm256_sub_pd(c, _mm256_mul_pd(a, b));
-  #endif
-}
+  #define SPH_HAVE_IACT4 1 /* its kernel and helpers are sph_kernel.h's */
 
 /* Rows r0..r3 of four doubles to columns c[k] = {r0[k], r1[k], r2[k], r3[k]}. */
 static inline __attribute__((always_inline)) void sph4_transpose(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d c[4])
@@ -63,16 +42,13 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
   const PetscReal *x = cl->x, *y = cl->y;
   const PetscInt  *pstart = cl->pstart, *pj = cl->pj, n = cl->n;
   const __m256d    vrc2 = _mm256_set1_pd(rc2), vh2 = _mm256_set1_pd(c->kf[3]), two = _mm256_set1_pd(2.0);
-  const __m256d    kf0 = _mm256_set1_pd(c->kf[0]), kf1 = _mm256_set1_pd(c->kf[1]), kf2 = _mm256_set1_pd(c->kf[2]);
-  const __m256d    m3 = _mm256_set1_pd(-3.0), c225 = _mm256_set1_pd(2.25), eta2 = _mm256_set1_pd(c->eta2);
+  const __m256d    kf2 = _mm256_set1_pd(c->kf[2]), eta2 = _mm256_set1_pd(c->eta2);
   const __m256d    vh = _mm256_set1_pd(c->h), zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   const __m256d    ac0f = _mm256_set1_pd(c->alpha_c0[0]), ac0b = _mm256_set1_pd(c->alpha_c0[1]);
   const __m256d    bf = _mm256_set1_pd(c->beta[0]), bb = _mm256_set1_pd(c->beta[1]);
   const __m256d    nu4f = _mm256_set1_pd(c->nu4[0]), nu4b = _mm256_set1_pd(c->nu4[1]);
   const __m256d    dcoef = _mm256_set1_pd(c->dcoef), hyx = _mm256_set1_pd(c->hydro[0]), hyy = _mm256_set1_pd(c->hydro[1]);
   const __m256d    hk0 = _mm256_set1_pd(c->hk[0]), hk1 = _mm256_set1_pd(c->hk[1]);
-  const int        wendland = c->kf[4] != 0.0; /* the Wendland C2 kernel's one piece instead of the spline's two */
-  const __m256d    kf5 = _mm256_set1_pd(c->kf[5]), half = _mm256_set1_pd(0.5);
   const __m256d    absmask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
   const __m256i    fluidk = _mm256_set1_epi64x(SPH_KIND_FLUID), lane = _mm256_set_epi64x(3, 2, 1, 0);
 
@@ -101,7 +77,7 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
       const __m256d r2 = sph4_fma(dx, dx, _mm256_mul_pd(dy, dy));
       const __m256d in = _mm256_and_pd(valid, _mm256_cmp_pd(r2, vrc2, _CMP_LT_OQ));
       const __m256d inner = _mm256_cmp_pd(r2, vh2, _CMP_LT_OQ);
-      const __m256d r = _mm256_sqrt_pd(r2), q = _mm256_mul_pd(r, kf2), t = _mm256_sub_pd(two, q);
+      const __m256d r = _mm256_sqrt_pd(r2), q = _mm256_mul_pd(r, kf2);
       /* one reciprocal for three, of r^2 rather than r so that it need not wait for the square root: 1/r is
          r/r^2; r^2 is replaced by h^2 where the inner piece (which needs no 1/r) is taken, so nothing divides by
          zero when two particles coincide */
@@ -109,15 +85,7 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
       const __m256d s  = visc ? _mm256_add_pd(rhoi, rhoj) : one;
       const __m256d es = _mm256_mul_pd(e, s), R = _mm256_div_pd(one, _mm256_mul_pd(rr, es));
       const __m256d ir = _mm256_mul_pd(_mm256_mul_pd(R, es), r), ie = _mm256_mul_pd(R, _mm256_mul_pd(rr, s));
-      __m256d       F;
-      if (wendland) {
-        const __m256d tw = sph4_fnma(half, q, one);
-        F = _mm256_and_pd(_mm256_and_pd(in, _mm256_cmp_pd(q, two, _CMP_LT_OQ)), _mm256_mul_pd(kf5, _mm256_mul_pd(_mm256_mul_pd(tw, tw), tw)));
-      } else {
-        const __m256d Fin = _mm256_mul_pd(kf0, sph4_fma(c225, q, m3));
-        const __m256d Fout = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(kf1, t), t), ir);
-        F = _mm256_and_pd(_mm256_and_pd(in, _mm256_cmp_pd(q, two, _CMP_LT_OQ)), sph4_sel(inner, Fin, Fout));
-      }
+      const __m256d F  = _mm256_and_pd(in, sph_kernel_f4(c->kf, q, ir, inner));
       const __m256d gx = _mm256_mul_pd(F, dx), gy = _mm256_mul_pd(F, dy);
       const __m256d vx = _mm256_sub_pd(vxi, vxj), vy = _mm256_sub_pd(vyi, vyj);
       const __m256d vg = sph4_fma(vx, gx, _mm256_mul_pd(vy, gy));

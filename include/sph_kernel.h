@@ -98,6 +98,47 @@ static inline double sph_kernel_f_r2(double r2, const double kf[6])
     return sph_select(r2 < kf[3], inner, sph_select(q < 2.0, outer, 0.0));
   }
 }
+#if defined(__AVX2__)
+  #include <immintrin.h>
+/* The vector loop's helpers (sph_iact4.h): a where m is set, else b; a b + c and c - a b, fused where the machine
+   has FMA. */
+static inline __attribute__((always_inline)) __m256d sph4_sel(__m256d m, __m256d a, __m256d b) { return _mm256_blendv_pd(b, a, m); }
+static inline __attribute__((always_inline)) __m256d sph4_fma(__m256d a, __m256d b, __m256d c)
+{
+  #if defined(__FMA__)
+  return _mm256_fmadd_pd(a, b, c);
+  #else
+  return _mm256_add_pd(_mm256_mul_pd(a, b), c);
+  #endif
+}
+static inline __attribute__((always_inline)) __m256d sph4_fnma(__m256d a, __m256d b, __m256d c)
+{
+  #if defined(__FMA__)
+  return _mm256_fnmadd_pd(a, b, c);
+  #else
+  return _mm256_sub_pd(c, _mm256_mul_pd(a, b));
+  #endif
+}
+
+/* sph_kernel_f_r2 four lanes at a time, for the vector loop: q = r/h, ir = 1/r (used only where the spline's outer
+   piece is taken), inner = the lanes with r^2 < h^2; 0 beyond the support. The pieces and constants are those of
+   sph_kernel_f_r2, so a change of the kernel is made here and there, side by side. */
+static inline __attribute__((always_inline)) __m256d sph_kernel_f4(const double kf[6], __m256d q, __m256d ir, __m256d inner)
+{
+  const __m256d two = _mm256_set1_pd(2.0), supp = _mm256_cmp_pd(q, two, _CMP_LT_OQ);
+  if (kf[4] != 0.0) { /* Wendland: kf[5] (1 - q/2)^3 */
+    const __m256d tw = sph4_fnma(_mm256_set1_pd(0.5), q, _mm256_set1_pd(1.0));
+    return _mm256_and_pd(supp, _mm256_mul_pd(_mm256_set1_pd(kf[5]), _mm256_mul_pd(_mm256_mul_pd(tw, tw), tw)));
+  }
+  {
+    const __m256d t    = _mm256_sub_pd(two, q);
+    const __m256d Fin  = _mm256_mul_pd(_mm256_set1_pd(kf[0]), sph4_fma(_mm256_set1_pd(2.25), q, _mm256_set1_pd(-3.0)));
+    const __m256d Fout = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(kf[1]), t), t), ir);
+    return _mm256_and_pd(supp, sph4_sel(inner, Fin, Fout));
+  }
+}
+#endif
+
 /* The share of the kernel's weight in a wall of `rows` rows that a particle on the first fluid row sees, of what
    a wall as deep as the support would give: walls continue the lattice (spacing dx, h = hcoef dx), the first wall
    row a spacing from the particle. Cubic spline: 0.96 for 1 row at h = 1.3 dx, 0.975 for 2 rows at h = 2 dx, 0.73

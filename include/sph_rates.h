@@ -6,6 +6,7 @@
 #include "sph_parallel.h"
 #include "sph_pairloop.h"
 #include "sph_iact.h"
+#include "sph_frame.h"
 
 /* Per cell-list slot: what the sums read and what they accumulate. */
 typedef struct {
@@ -50,6 +51,9 @@ PetscErrorCode SPHComputeShift(SPHSlots *S, const CellList *cl, const SPHParams 
 /* Pressure of every slot from the equation of state, then the rates: complete for owned slots (pressure and
    viscous parts, no body force; f only enters the hydrostatic part of the diffusion). */
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2]);
+/* F_i of eq. 4 on the owned fluid particles' rates: the body force f per unit mass and, in a turning frame (st not
+   NULL), its Euler, centrifugal and Coriolis terms (sph_frame.h). */
+void SPHAddBodyForces(SPHSlots *S, const CellList *cl, const PetscReal f[2], const SPHFrameState *st);
 /* The pairs the sums' loop tests on this rank (candidates) and those within the support 2h (pairs of two boundary
    particles are never tested), for the benchmarks. */
 void           SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within);

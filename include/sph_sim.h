@@ -87,6 +87,12 @@ PetscErrorCode SimRedistribute(Sim *sim);
 /* At several ranks with -sph_rebalance and a pair list, the laid particles cut anew where the work of their pairs
    balances (the first cuts balance particle counts, which the sums' pairs do not follow at surfaces and walls). */
 PetscErrorCode SimBalanceLaid(Sim *sim);
+/* Whether the evaluations keep a pair list: not with -sph_list_skin 0 nor -sph_reproducible. */
+static inline PetscBool SimListing(const SPHParams *par) { return par->list_skin > 0 && !par->reproducible ? PETSC_TRUE : PETSC_FALSE; }
+/* Ghosts, cells, slots and (when SimListing) the pair lists of the particles P, from scratch (src/driver/sim.c). */
+PetscErrorCode SimBuildNeighbours(Sim *sim, ParticleView *P);
+/* After a migration: new cuts if the ranks' work is out of balance by more than -sph_rebalance (balance.c). */
+PetscErrorCode SimRebalance(Sim *sim);
 /* The failure as a message naming step, time, particle, position and cause, with what to change. */
 PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */

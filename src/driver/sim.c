@@ -1,6 +1,6 @@
 /* The time step, phase by phase. Data flows one way: migrate (only when needed) -> halo -> cell list and pair list
    -> sums -> predictor -> bodies -> ghosts' new values -> sums over the same list -> corrector -> final values ->
-   bodies. */
+   bodies. The load balancer is in balance.c. */
 #include "sph_sim.h"
 #include "sph_integrator.h"
 #include "sph_guard.h"
@@ -27,11 +27,7 @@ PetscErrorCode SimRegisterEvents(void)
   PetscFunctionReturn(0);
 }
 
-/* Whether the evaluations keep a pair list: not with -sph_list_skin 0 nor -sph_reproducible. */
-static inline PetscBool Listing(const SPHParams *par) { return par->list_skin > 0 && !par->reproducible ? PETSC_TRUE : PETSC_FALSE; }
-
-/* Ghosts, cells, slots and (when Listing) the pair lists of the particles P, from scratch. */
-static PetscErrorCode BuildNeighbours(Sim *sim, ParticleView *P)
+PetscErrorCode SimBuildNeighbours(Sim *sim, ParticleView *P)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.halo, 0, 0, 0, 0));
@@ -39,7 +35,7 @@ static PetscErrorCode BuildNeighbours(Sim *sim, ParticleView *P)
   PetscCall(PetscLogEventEnd(SimLogEvents.halo, 0, 0, 0, 0));
   PetscCall(PetscLogEventBegin(SimLogEvents.celllist, 0, 0, 0, 0));
   PetscCall(CellListBuild(&sim->cl, P->n, P->x, P->kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
-  if (Listing(&sim->par)) {
+  if (SimListing(&sim->par)) {
     PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
     if (sim->par.wall == SPH_WALL_ADAMI) PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
   }
@@ -56,155 +52,6 @@ static PetscErrorCode BuildNeighbours(Sim *sim, ParticleView *P)
   PetscFunctionReturn(0);
 }
 
-/* The work of each owned particle P.n (w[], by local index) in the evaluations to come. With a pair list just built
-   at these positions: ParticleWork plus ListedPairWork per listed pair it takes part in on this rank (a pair of two
-   owned particles half each; a pair with a ghost is all this rank's) and per wall pair; else ParticleWork alone.
-   Either way a function of the particles alone, so a restart cuts where the run it continues cut. */
-static PetscErrorCode ParticleWorks(Sim *sim, const ParticleView *P, PetscReal *w)
-{
-  const CellList *cl = &sim->cl;
-
-  PetscFunctionBeginUser;
-  for (PetscInt q = 0; q < P->n; q++) w[q] = ParticleWork(P->kind[q]);
-  if (!sim->built || !cl->listed) PetscFunctionReturn(0);
-  for (PetscInt s = 0; s < cl->n; s++) {
-    const PetscInt qs = cl->src[s];
-    for (PetscInt k = cl->pstart[s]; k < cl->pstart[s + 1]; k++) {
-      const PetscInt qt = cl->src[cl->pj[k]];
-      if (qs < cl->nowned && qt < cl->nowned) {
-        w[qs] += 0.5 * ListedPairWork;
-        w[qt] += 0.5 * ListedPairWork;
-      } else w[qs < cl->nowned ? qs : qt] += ListedPairWork;
-    }
-  }
-  if (cl->wlisted)
-    for (PetscInt k = 0; k < cl->wn; k++) w[cl->src[cl->wslot[k]]] += ListedPairWork * (PetscReal)(cl->wstart[k + 1] - cl->wstart[k]);
-  PetscFunctionReturn(0);
-}
-
-/* max/mean over the ranks of the work w[] of their owned particles (collective). */
-static PetscErrorCode Imbalance(Sim *sim, PetscInt n, const PetscReal *w, PetscReal *imb)
-{
-  PetscReal loc = 0, wmax, wsum;
-
-  PetscFunctionBeginUser;
-  for (PetscInt q = 0; q < n; q++) loc += w[q];
-  PetscCallMPI(MPI_Allreduce(&loc, &wmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
-  PetscCallMPI(MPI_Allreduce(&loc, &wsum, 1, MPIU_REAL, MPI_SUM, sim->comm));
-  *imb = wsum > 0 ? wmax * sim->size / wsum : 1.0;
-  PetscFunctionReturn(0);
-}
-
-/* The work of the owned particles (ParticleWorks) and its imbalance over the ranks, from neighbours built anew at
-   the current positions when a pair list is kept (then the step's first evaluation takes them as they are:
-   sim->built); *w: allocated here, P->n entries. */
-static PetscErrorCode MeasureWork(Sim *sim, ParticleView *P, PetscReal **w, PetscReal *imb)
-{
-  PetscFunctionBeginUser;
-  if (Listing(&sim->par)) {
-    PetscCall(BuildNeighbours(sim, P));
-    sim->built = PETSC_TRUE;
-  }
-  PetscCall(PetscMalloc1(P->n + 1, w));
-  PetscCall(ParticleWorks(sim, P, *w));
-  PetscCall(Imbalance(sim, P->n, *w, imb));
-  PetscFunctionReturn(0);
-}
-
-/* New cuts from the work w[] per cell column and row and a migration to the new owners, with the same checks of
-   counts, mass and ids; then the work under the new cuts. */
-static PetscErrorCode Recut(Sim *sim, const PetscReal *w)
-{
-  ParticleView P;
-  PetscReal   *hist, *wn;
-  Decomp      *dec = &sim->dec;
-  PetscBool    migrated;
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(SimLogEvents.migrate, 0, 0, 0, 0));
-  PetscCall(SimGetParticles(sim, &P));
-  PetscCall(PetscCalloc1(dec->M + dec->N, &hist));
-  for (PetscInt p = 0; p < P.n; p++) {
-    hist[DecompCellIndex((P.x[2 * p] - dec->lo[0]) / dec->w[0], dec->M)] += w[p];
-    hist[dec->M + DecompCellIndex((P.x[2 * p + 1] - dec->lo[1]) / dec->w[1], dec->N)] += w[p];
-  }
-  PetscCall(SimRestoreParticles(sim, &P));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist, (PetscMPIInt)(dec->M + dec->N), MPIU_REAL, MPI_SUM, sim->comm));
-  PetscCall(DecompRecut(dec, hist, hist + dec->M));
-  PetscCall(PetscFree(hist));
-  PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
-  PetscCall(CellListCreate(dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
-  sim->mig.force = PETSC_TRUE;
-  sim->built     = PETSC_FALSE;
-  PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, dec, sim->vmax_prev, sim->step, sim->t, &migrated));
-  sim->rates_valid = PETSC_FALSE;
-  PetscCall(PetscLogEventEnd(SimLogEvents.migrate, 0, 0, 0, 0));
-  PetscCall(SimGetParticles(sim, &P));
-  PetscCall(MeasureWork(sim, &P, &wn, &sim->imbalance_cut));
-  PetscCall(SimRestoreParticles(sim, &P));
-  PetscCall(PetscFree(wn));
-  PetscFunctionReturn(0);
-}
-
-/* After a migration: if the ranks' work is out of balance by more than -sph_rebalance (and by more than half that
-   margin beyond what the last new cuts achieved: cuts along columns and rows cannot balance every flow), new cuts. */
-static PetscErrorCode Rebalance(Sim *sim)
-{
-  ParticleView P;
-  PetscReal   *w, imbalance;
-
-  PetscFunctionBeginUser;
-  if (sim->par.rebalance <= 0) PetscFunctionReturn(0);
-  PetscCall(SimGetParticles(sim, &P));
-  PetscCall(MeasureWork(sim, &P, &w, &imbalance));
-  PetscCall(SimRestoreParticles(sim, &P));
-  if (imbalance > PetscMax(sim->par.rebalance, (1 + 0.5 * (sim->par.rebalance - 1)) * sim->imbalance_cut)) {
-    PetscCall(Recut(sim, w));
-    sim->nrebalance++;
-  }
-  PetscCall(PetscFree(w));
-  PetscFunctionReturn(0);
-}
-
-/* New cuts on the work of the particles as they are now, whatever the imbalance. */
-static PetscErrorCode RecutOnWork(Sim *sim)
-{
-  ParticleView P;
-  PetscReal   *w, imbalance;
-
-  PetscFunctionBeginUser;
-  PetscCall(SimGetParticles(sim, &P));
-  PetscCall(MeasureWork(sim, &P, &w, &imbalance));
-  PetscCall(SimRestoreParticles(sim, &P));
-  PetscCall(Recut(sim, w));
-  PetscCall(PetscFree(w));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode SimRedistribute(Sim *sim)
-{
-  PetscBool migrated;
-
-  PetscFunctionBeginUser;
-  sim->mig.force = PETSC_TRUE;
-  PetscCall(MigrateIfNeeded(&sim->mig, sim->sw, &sim->dec, sim->vmax_prev, sim->step, sim->t, &migrated));
-  sim->rates_valid = PETSC_FALSE;
-  sim->built       = PETSC_FALSE;
-  if (sim->size > 1) {
-    PetscCall(RecutOnWork(sim));
-    sim->nrebalance++;
-  }
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode SimBalanceLaid(Sim *sim)
-{
-  PetscFunctionBeginUser;
-  if (sim->size == 1 || sim->par.rebalance <= 0 || !Listing(&sim->par)) PetscFunctionReturn(0);
-  PetscCall(RecutOnWork(sim));
-  PetscFunctionReturn(0);
-}
-
 /* Hands particles to their owners once one may leave the skin; the slots then refer to the old local order. */
 static PetscErrorCode PhaseMigrate(Sim *sim)
 {
@@ -218,7 +65,7 @@ static PetscErrorCode PhaseMigrate(Sim *sim)
     sim->built       = PETSC_FALSE;
   }
   PetscCall(PetscLogEventEnd(SimLogEvents.migrate, 0, 0, 0, 0));
-  if (migrated && sim->size > 1) PetscCall(Rebalance(sim));
+  if (migrated && sim->size > 1) PetscCall(SimRebalance(sim));
   PetscFunctionReturn(0);
 }
 
@@ -323,7 +170,7 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
     SPHSlotsRefresh(&sim->slots, &sim->cl, &P, &sim->halo.ghost);
     sim->nreused++;
     PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
-  } else if (!sim->built) PetscCall(BuildNeighbours(sim, &P));
+  } else if (!sim->built) PetscCall(SimBuildNeighbours(sim, &P));
   sim->built = PETSC_FALSE; /* the next evaluation finds the particles moved */
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCall(PetscLogEventBegin(SimLogEvents.rates, 0, 0, 0, 0));
@@ -344,26 +191,11 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
   }
   PetscCall(SPHComputeRates(&sim->slots, &sim->cl, &sim->par, f));
   sim->rates_valid = PETSC_TRUE;
-  for (PetscInt s = 0; s < sim->cl.n; s++) { /* in slot order, which streams; ghosts' rates are never used */
-    if (sim->slots.part[s].kind == SPH_KIND_FLUID && sim->cl.src[s] < sim->cl.nowned) {
-      sim->slots.rate[s].ax += f[0];
-      sim->slots.rate[s].ay += f[1];
-    }
-  }
   if (sim->scene.frame) { /* a turning frame: Euler, centrifugal and Coriolis terms per fluid particle */
     SPHFrameState st;
     PetscCall(sim->scene.frame(&sim->scene, &sim->par, t, &st));
-    for (PetscInt q = 0; q < sim->cl.nowned; q++) {
-      const PetscInt s = sim->cl.slot[q];
-      if (sim->slots.part[s].kind == SPH_KIND_FLUID) {
-        const double x[2] = {sim->cl.x[s], sim->cl.y[s]}, v[2] = {sim->slots.part[s].vx, sim->slots.part[s].vy};
-        double       a[2];
-        sph_frame_inertial(&st, x, v, a);
-        sim->slots.rate[s].ax += a[0];
-        sim->slots.rate[s].ay += a[1];
-      }
-    }
-  }
+    SPHAddBodyForces(&sim->slots, &sim->cl, f, &st);
+  } else SPHAddBodyForces(&sim->slots, &sim->cl, f, NULL);
   PetscCall(PetscLogEventEnd(SimLogEvents.rates, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

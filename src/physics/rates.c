@@ -402,3 +402,24 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   else sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
   PetscFunctionReturn(0);
 }
+
+void SPHAddBodyForces(SPHSlots *S, const CellList *cl, const PetscReal f[2], const SPHFrameState *st)
+{
+  for (PetscInt s = 0; s < cl->n; s++) { /* in slot order, which streams; ghosts' rates are never used */
+    if (S->part[s].kind == SPH_KIND_FLUID && cl->src[s] < cl->nowned) {
+      S->rate[s].ax += f[0];
+      S->rate[s].ay += f[1];
+    }
+  }
+  if (!st) return;
+  for (PetscInt q = 0; q < cl->nowned; q++) {
+    const PetscInt s = cl->slot[q];
+    if (S->part[s].kind == SPH_KIND_FLUID) {
+      const double x[2] = {cl->x[s], cl->y[s]}, v[2] = {S->part[s].vx, S->part[s].vy};
+      double       a[2];
+      sph_frame_inertial(st, x, v, a);
+      S->rate[s].ax += a[0];
+      S->rate[s].ay += a[1];
+    }
+  }
+}
