@@ -40,11 +40,21 @@ CASES = [  # extra options, expected status, pattern that must be in the output,
     (['-options_file', '/nonexistent.opts'], 1, r'^sphwave: error: -options_file /nonexistent\.opts: cannot read it \(No such file or directory\)$', False),
     (['-options_file'], 1, r'^sphwave: error: -options_file needs a file name$', False),
     (['-sph_max_density_dev', '0.001', '-output_dir', os.path.join(work, 'input_health')], 1, r'^sphwave: error: The run failed at step \d+, t = .* Last state: snapshot \d+ in ', False),
-    (['-sph_dxx', '0.01', '-options_left'], 0, r'sphwave: warning: option -sph_dxx was not read by anything \(did you mean -sph_dx\?\)', True),
+    (['-sph_dxx', '0.01', '-options_left', '-output_dir', os.path.join(work, 'input_left')], 0, r'sphwave: warning: option -sph_dxx was not read by anything \(did you mean -sph_dx\?\)', True),
 ]
 fails = []
-for extra, status, pattern, banner in CASES:
-    run = subprocess.run(base + extra, capture_output=True, text=True, timeout=300)
+
+
+def case(c):
+    extra = c[0]
+    return subprocess.run(base + extra, capture_output=True, text=True, timeout=300)
+
+
+# two at a time: each is mostly start-up, so the pair shares 2 cores well
+from concurrent.futures import ThreadPoolExecutor
+with ThreadPoolExecutor(max_workers=2) as pool:
+    results = list(pool.map(case, CASES))
+for (extra, status, pattern, banner), run in zip(CASES, results):
     out = run.stdout + run.stderr
     what = ' '.join(extra)
     if status is not None and run.returncode != status:
@@ -57,11 +67,9 @@ for extra, status, pattern, banner in CASES:
         fails.append(f'{what}: PETSc\'s error banner is shown:\n{out}')
     if status == 1 and len(re.findall(r'^sphwave: error:', out, re.M)) != 1:
         fails.append(f'{what}: the error line is not printed exactly once:\n{out}')
-    if status == 1 and open(keep).read() != '{"earlier": "run"}\n':
-        fails.append(f'{what}: the earlier summary.json was overwritten')
-        with open(keep, 'w') as f:
-            f.write('{"earlier": "run"}\n')
     print(f'{what}: exit {run.returncode}: ' + (re.search(pattern, out, re.M).group(0) if re.search(pattern, out, re.M) else '?'))
+if open(keep).read() != '{"earlier": "run"}\n':
+    fails.append('a run that stopped on bad input overwrote the earlier summary.json in its output directory')
 # warnings, and the run goes on: a depth and a solitary wave of under 5 spacings, a slow sound speed
 run = subprocess.run([mpiexec, '-n', '1', sphwave, '-options_file', os.path.join(root, 'input', 'breaking.opts'), '-sph_dx', '0.06',
                       '-sph_bcoef', '100', '-dry_run', '-output_dir', os.path.join(work, 'input_warn')], capture_output=True, text=True, timeout=120)

@@ -224,11 +224,16 @@ signalled('sigterm', signal.SIGTERM, True)
 signalled('sigusr1', signal.SIGUSR1, False)
 
 # bad input: one line, status 1
+other_format = os.path.join(work, 'other_format.h5')
+shutil.copy(ck, other_format)
+with h5py.File(other_format, 'r+') as f:
+    f.attrs['format'] = np.bytes_('sphwave checkpoint 0')
 dam = ['-options_file', os.path.join(root, 'input', 'dambreak.opts'), '-sph_dx', '0.01', '-quiet']
 for what, extra, pat in [
         ('missing file', BASE + ['-restart', os.path.join(work, 'nothing.h5')], r'^sphwave: error: -restart \S+nothing\.h5: cannot read the file'),
         ('another scene', dam + ['-restart', ck], r'^sphwave: error: -restart \S+: the checkpoint is of scene flume, this run\'s is dambreak'),
         ('another spacing', BASE + ['-sph_dx', '0.0125', '-restart', ck], r'^sphwave: error: -restart \S+: the checkpoint\'s .* this run\'s'),
+        ('another format', BASE + ['-restart', other_format], r'^sphwave: error: -restart \S+: a checkpoint of format "sphwave checkpoint 0", this sphwave reads "sphwave checkpoint 1" only'),
         ('not a checkpoint', BASE + ['-restart', os.path.join(full, 'snap_000000.h5')], r'^sphwave: error: -restart \S+: not a sphwave checkpoint')]:
     r = subprocess.run([mpiexec, '-n', '2', '--oversubscribe', sphwave] + extra + ['-output_dir', os.path.join(work, 'bad')],
                        capture_output=True, text=True, timeout=120)

@@ -1,6 +1,6 @@
 /* Checkpoint and restart. The one io module that reads the whole simulation: a checkpoint is its state.
    The file: /particles holds one dataset per SPH_FIELD_CHECKPOINT field of the table (N rows, each rank's slab in
-   its local order, the ranks one after the other) and the migration's reference positions; /run holds the
+   its local order, the ranks one after the other); /run holds the
    options of the run, the XDMF elements of its snapshots and the names of its CSV files; attributes of / hold the
    scalars. A restart at the same rank count reads each rank's own slab back in the same order and the same cuts of
    the domain, so it continues bit for bit; at another count each rank reads a contiguous share and the particles
@@ -412,6 +412,16 @@ PetscErrorCode CheckpointRead(Sim *sim, const char *file)
   H5CHK(dxpl = H5Pcreate(H5P_DATASET_XFER));
   H5CHK(H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE));
   PetscCheck(H5Aexists(f, "format") > 0, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint", file);
+  { /* the format's version: a checkpoint of another layout is refused by name, not misread */
+    char  fmt[64] = "";
+    hid_t a, st;
+    H5CHK(a = H5Aopen(f, "format", H5P_DEFAULT));
+    H5CHK(st = H5Aget_type(a));
+    if (H5Tget_class(st) == H5T_STRING && H5Tget_size(st) < sizeof(fmt) && !H5Tis_variable_str(st)) H5CHK(H5Aread(a, st, fmt));
+    H5CHK(H5Tclose(st));
+    H5CHK(H5Aclose(a));
+    PetscCheck(!strcmp(fmt, CHECKPOINT_FORMAT), sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: a checkpoint of format \"%s\", this sphwave reads \"%s\" only", file, fmt, CHECKPOINT_FORMAT);
+  }
   PetscCheck(H5Lexists(f, "run", H5P_DEFAULT) > 0, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint (no /run)", file);
   H5CHK(g = H5Gopen2(f, "run", H5P_DEFAULT));
   PetscCall(ReadText(sim->comm, file, g, dxpl, "scene", &scene));
