@@ -1,7 +1,9 @@
 # Every MPI run is marked PROCESSORS 2, so that ctest -j2 never runs two of them at once on 2 cores (busy-polling
 # ranks would share the cores badly).
 # Unit tests (Check) and MPI cases at 1-4 ranks; labels: quick (seconds) and validation (physics against
-# theory and experiment, a few minutes). Select with ctest -L quick / ctest -L validation.
+# theory and experiment, a few minutes). Select with ctest -L quick / ctest -L validation. The label full marks what
+# scripts/test.sh leaves out to stay within 10 minutes on 2 cores (the long validations and the cluster job chains,
+# a minute or more each); scripts/test.sh --full, and CI, run them too.
 set(MPI_TEST_ENV "CK_FORK=no;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 set(PY /usr/bin/python3)  # Debian's Python, which has h5py and numpy
 # The checkers import scripts/sphout.py; they read the run's options from its summary.json, so their command lines
@@ -129,11 +131,11 @@ foreach(res 40 80)
            ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts
            -options_file ${PROJECT_SOURCE_DIR}/input/seed_scheme.opts
            -sph_dx ${DX_a${res}} -sph_tfinal 0.15 -output_interval 0.05 -output_dir ${RUNDIR}/dambreak_seed_a${res} -quiet)
-  set_tests_properties(dambreak_seed_a${res}_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP "dbs${res}" TIMEOUT 1200 COST ${res})
+  set_tests_properties(dambreak_seed_a${res}_np2 PROPERTIES PROCESSORS 2 LABELS "validation;full" FIXTURES_SETUP "dbs${res}" TIMEOUT 1200 COST ${res})
 endforeach()
 add_test(NAME dambreak_seed_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_dambreak.py ${RUNDIR}/dambreak_seed_a40 ${RUNDIR}/dambreak_seed_a80
          --reference ${CMAKE_CURRENT_SOURCE_DIR}/data/martin_moyce_1952_n2_a2.25in.csv)
-set_tests_properties(dambreak_seed_check PROPERTIES LABELS validation FIXTURES_REQUIRED "dbs40;dbs80" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+set_tests_properties(dambreak_seed_check PROPERTIES LABELS "validation;full" FIXTURES_REQUIRED "dbs40;dbs80" TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # ---- the wave tank (scene flume) ----
 # Still water with a 1:2 beach, a rectangle on the bed and a submerged triangle: hydrostatic forces, no leaks.
@@ -225,8 +227,8 @@ add_test(NAME solitary_goring_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV
          -sph_dx 0.005 -sph_alpha 0.01 -sph_delta 0.1 -wavemaker piston -wavemaker_stroke_type solitary -wavemaker_hd 0.2
          -sph_tfinal 2.25 -gauge_x 0.3,0.5,0.7,0.9,1.0,1.1,1.3 -measure_interval 0.005 -output_dir ${RUNDIR}/solitary_goring -quiet)
 add_test(NAME solitary_goring_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_solitary.py ${RUNDIR}/solitary_goring --travel 10)
-set_tests_properties(solitary_goring_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP solg TIMEOUT 1200 COST 100)
-set_tests_properties(solitary_goring_check PROPERTIES LABELS validation FIXTURES_REQUIRED solg TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+set_tests_properties(solitary_goring_np2 PROPERTIES PROCESSORS 2 LABELS "validation;full" FIXTURES_SETUP solg TIMEOUT 1200 COST 100)
+set_tests_properties(solitary_goring_check PROPERTIES LABELS "validation;full" FIXTURES_REQUIRED solg TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Damping zone: a solitary wave (H/d 0.3, d/dx 10) placed at 0.8 m runs into a 1.2 m zone at the end of a 3 m
 # tank. With a bare end wall its reflection passes the gauge at 1.5 m at t = 3.4 s with 0.72 of the incident crest
@@ -248,8 +250,8 @@ add_test(NAME piston_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          -wavemaker_stroke 0.010185 -wavemaker_ramp 0.7269 -sph_tfinal 4.25 -gauge_x 0.3142,0.6283 -measure_interval 0.005
          -output_dir ${RUNDIR}/piston -quiet)
 add_test(NAME piston_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_paddle_waves.py ${RUNDIR}/piston)
-set_tests_properties(piston_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP pist TIMEOUT 1500 COST 300)
-set_tests_properties(piston_check PROPERTIES LABELS validation FIXTURES_REQUIRED pist TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+set_tests_properties(piston_np2 PROPERTIES PROCESSORS 2 LABELS "validation;full" FIXTURES_SETUP pist TIMEOUT 1500 COST 300)
+set_tests_properties(piston_check PROPERTIES LABELS "validation;full" FIXTURES_REQUIRED pist TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # ---- stress: the checks every step makes, on cases built to fail, and on a healthy run that loses splash ----
 # The dam break with the seed's scheme at -sph_cfl 1 (accepted, but beyond the scheme's stable range): the density
@@ -362,8 +364,8 @@ add_test(NAME beach_breaking_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          -sph_dx 0.0133333 -sph_tfinal 3.1 -output_dir ${RUNDIR}/beach_breaking -quiet)
 add_test(NAME beach_breaking_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_plunge.py ${RUNDIR}/beach_breaking
          --height 0.18 --above 0.2 --min-extent 0.5 --min-layers 3)
-set_tests_properties(beach_breaking_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP beachbr TIMEOUT 900)
-set_tests_properties(beach_breaking_check PROPERTIES LABELS validation FIXTURES_REQUIRED beachbr TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
+set_tests_properties(beach_breaking_np2 PROPERTIES PROCESSORS 2 LABELS "validation;full" FIXTURES_SETUP beachbr TIMEOUT 900)
+set_tests_properties(beach_breaking_check PROPERTIES LABELS "validation;full" FIXTURES_REQUIRED beachbr TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Bad input as a user types it: one line, status 1, no banner, nothing earlier overwritten.
 add_test(NAME input_errors COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_input.py
@@ -392,7 +394,7 @@ set_tests_properties(cluster_scripts PROPERTIES LABELS "cluster;quick" TIMEOUT 6
 add_test(NAME slurm_chain COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py --sphwave ${SPHWAVE}
          --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${RUNDIR}/slurm_chain --time 1 --margin 30 --tfinal 0.3 --min-wall 40
          -- -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -sph_dx 0.001 -output_interval 0.05)
-set_tests_properties(slurm_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 900 SKIP_RETURN_CODE 77
+set_tests_properties(slurm_chain PROPERTIES LABELS "cluster;full" PROCESSORS 2 TIMEOUT 900 SKIP_RETURN_CODE 77
                      ENVIRONMENT "${PY_TEST_ENV};${MPI_TEST_ENV}")
 # The PBS job script's own logic (its clock asks for the checkpoint at the walltime less the margin, the
 # resubmission with its dependency) under a stand-in qsub that kills at the walltime as PBS does; no PBS server.
@@ -401,5 +403,5 @@ set_tests_properties(slurm_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 
 add_test(NAME pbs_standin_chain COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py --scheduler pbs-standin
          --sphwave ${SPHWAVE} --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${RUNDIR}/pbs_standin_chain --time 1 --margin 45
          --tfinal 0.2 --min-wall 25 -- -options_file ${PROJECT_SOURCE_DIR}/input/dambreak.opts -sph_dx 0.001 -output_interval 0.05)
-set_tests_properties(pbs_standin_chain PROPERTIES LABELS cluster PROCESSORS 2 TIMEOUT 600
+set_tests_properties(pbs_standin_chain PROPERTIES LABELS "cluster;full" PROCESSORS 2 TIMEOUT 600
                      ENVIRONMENT "${PY_TEST_ENV};${MPI_TEST_ENV}")
