@@ -62,6 +62,7 @@ add_library(sphcore STATIC
   src/driver/sim.c
   src/driver/balance.c
   src/driver/run.c
+  src/driver/restart.c
   src/driver/input.c
   src/driver/plan.c)
 target_include_directories(sphcore PUBLIC include ${CMAKE_BINARY_DIR}/generated)

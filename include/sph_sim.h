@@ -67,7 +67,7 @@ extern SimEvents SimLogEvents;
 PetscErrorCode   SimRegisterEvents(void);
 
 /* Reads the options, builds the scene, decomposes and lays the particles (src/driver/setup.c); with -restart
-   FILE, then replaces them by the checkpoint's state (CheckpointRead). */
+   FILE, then replaces them by the checkpoint's state (SimRestart). */
 PetscErrorCode SimCreate(MPI_Comm comm, Sim **sim);
 PetscErrorCode SimDestroy(Sim **sim);
 /* One step of the predictor-corrector with the variable time step; dt is clipped so t never passes tfinal.
@@ -97,6 +97,21 @@ PetscErrorCode SimRebalance(Sim *sim);
 PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len);
 /* Force of the fluid on each body, F[b] = sum of m a over its particles at the last evaluation (collective). */
 PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2]);
+/* Collective, at the end of SimCreate: replaces the laid particles by the checkpoint's, distributed over this run's
+   ranks, and restores time, step, counters and (at the checkpoint's rank grid) its cuts (src/driver/restart.c). The
+   scene must be the one of the checkpoint (name, spacing, extent, particles laid): a mismatch is an input error. */
+PetscErrorCode SimRestart(Sim *sim, const char *file);
+/* Collective: a checkpoint of the simulation as it is now, in sim->ckpt.dir (grids: the XDMF elements of the
+   snapshots so far, from rank 0; path, may be NULL, gets the file's name). */
+PetscErrorCode SimCheckpointWrite(Sim *sim, const char *grids, char *path, size_t len);
+/* Collective, once per step: whether a checkpoint is due (interval, wall clock or a signal, agreed by all ranks
+   with one small reduction) and the signal that asks the run to stop afterwards (0: none). */
+PetscErrorCode SimCheckpointDue(Sim *sim, PetscBool *write, int *sig);
+/* SIGTERM and SIGUSR1 (what batch systems send before a time limit) only set a flag from now on; replaces PETSc's
+   handler of SIGTERM (PETSc installs it once, in PetscInitialize, and does not touch SIGUSR1). */
+PetscErrorCode SimSignalsInstall(void);
+/* "TERM", "USR1" */
+const char    *SimSignalName(int sig);
 /* The whole run: steps to tfinal (or -sph_max_steps) with measurements, output, progress line and summary
    (src/driver/run.c). */
 PetscErrorCode SimRun(Sim *sim);

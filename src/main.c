@@ -8,7 +8,6 @@ static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Parti
 #include "sph_sim.h"
 #include "sph_probes.h"
 #include "sph_input.h"
-#include "sph_checkpoint.h"
 
 /* Everything between PETSc's start and end, so that main can turn an input error into exit status 1. */
 static PetscErrorCode Main(void)
@@ -99,7 +98,7 @@ int main(int argc, char **argv)
     PetscCall(PetscOptionsSetValue(NULL, "-help", NULL));
   }
   PetscCall(InputErrorsInstall());
-  PetscCall(CheckpointSignalsInstall()); /* after PetscInitialize, which installs PETSc's handler of SIGTERM */
+  PetscCall(SimSignalsInstall()); /* after PetscInitialize, which installs PETSc's handler of SIGTERM */
   ierr = Main();
   if (ierr && InputErrorRaised()) { /* the one line is printed: no banner, status 1 */
     (void)InputErrorExit(1, 5.0); /* an error of one rank ends all of them */

@@ -5,7 +5,6 @@
 #include "sph_output.h"
 #include "sph_probes.h"
 #include "sph_input.h"
-#include "sph_checkpoint.h"
 
 /* Due when t has reached the next multiple of the interval; a tiny tolerance absorbs round-off in t. */
 static PetscBool Due(PetscReal t, PetscReal next) { return t >= next - 1e-9 * PetscMax(1.0, PetscAbsReal(next)) ? PETSC_TRUE : PETSC_FALSE; }
@@ -86,7 +85,7 @@ static PetscErrorCode Checkpoint(Sim *sim, Output *out, Probes *pr, PetscLogDoub
   sim->run.wall += a - t0; /* the wall time up to here, as the restart will count it */
   while (sim->ckpt.interval > 0 && sim->t >= sim->run.next_ckpt - 1e-9 * PetscMax(1.0, sim->run.next_ckpt)) sim->run.next_ckpt += sim->ckpt.interval;
   PetscCall(SnapshotWriterGetGrids(out->snap, &grids));
-  PetscCall(CheckpointWrite(sim, grids, path, len));
+  PetscCall(SimCheckpointWrite(sim, grids, path, len));
   sim->run.wall -= a - t0;
   PetscCall(PetscTime(&b));
   if (!sim->par.quiet) PetscCall(PetscPrintf(sim->comm, "checkpoint at step %" PetscInt_FMT ", t = %.6g s: %s (%.2f s)\n", sim->step, (double)sim->t, path, (double)(b - a)));
@@ -140,7 +139,7 @@ PetscErrorCode SimRun(Sim *sim)
       }
       break;
     }
-    PetscCall(CheckpointDue(sim, &write, &sig));
+    PetscCall(SimCheckpointDue(sim, &write, &sig));
     if (write) { /* only where the next step lists its pairs anew, as a run restarted here does; else a step later */
       PetscBool serves;
       PetscCall(SimListServesNextStep(sim, &serves));
@@ -150,7 +149,7 @@ PetscErrorCode SimRun(Sim *sim)
       char path[PETSC_MAX_PATH_LEN];
       PetscCall(Checkpoint(sim, &out, &pr, t0, path, sizeof(path)));
       if (sig) {
-        PetscCall(PetscSNPrintf(stopped, sizeof(stopped), "signal %s at step %" PetscInt_FMT ", t = %.6g s: checkpoint written to %s; continue with -restart %s", CheckpointSignalName(sig), sim->step, (double)sim->t, path, path));
+        PetscCall(PetscSNPrintf(stopped, sizeof(stopped), "signal %s at step %" PetscInt_FMT ", t = %.6g s: checkpoint written to %s; continue with -restart %s", SimSignalName(sig), sim->step, (double)sim->t, path, path));
         break;
       }
     }

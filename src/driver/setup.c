@@ -173,7 +173,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   PetscCall(CheckpointOptionsRead(comm, &sim->par, &sim->ckpt));
   sim->run.next_ckpt = sim->ckpt.interval;
   sim->run.runup_max = -PETSC_MAX_REAL;
-  if (sim->ckpt.restart[0]) PetscCall(CheckpointRead(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
+  if (sim->ckpt.restart[0]) PetscCall(SimRestart(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
   else PetscCall(SimBalanceLaid(sim));
   *simp = sim;
   PetscFunctionReturn(0);

@@ -1,29 +1,23 @@
-/* Checkpoint and restart. The one io module that reads the whole simulation: a checkpoint is its state.
+/* Checkpoint and restart: a CheckpointState and the swarm's particles to and from one HDF5 file; the driver fills
+   the record and restores the simulation from it (src/driver/restart.c).
    The file: /particles holds one dataset per SPH_FIELD_CHECKPOINT field of the table (N rows, each rank's slab in
-   its local order, the ranks one after the other); /run holds the
-   options of the run, the XDMF elements of its snapshots and the names of its CSV files; attributes of / hold the
-   scalars. A restart at the same rank count reads each rank's own slab back in the same order and the same cuts of
-   the domain, so it continues bit for bit; at another count each rank reads a contiguous share and the particles
-   migrate to their owners under cuts balanced anew. */
+   its local order, the ranks one after the other); /run holds the options of the run, the XDMF elements of its
+   snapshots and the names of its CSV files; attributes of / hold the scalars. A restart at the same rank count
+   reads each rank's own slab back in the same order and the same cuts of the domain, so it continues bit for bit;
+   at another count each rank reads a contiguous share and the particles migrate to their owners under cuts
+   balanced anew. */
 #include <errno.h>
-#include <signal.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 #include <hdf5.h>
-#include "sph_sim.h"
+#include "sph_hdf5.h"
+#include "sph_particles.h"
 #include "sph_checkpoint.h"
-#include "sph_csv.h"
 #include "sph_files.h"
 
 #if !defined(PETSC_USE_REAL_DOUBLE)
   #error "checkpoint.c writes PetscReal as double"
 #endif
-
-#define H5CHK(e) \
-  do { \
-    if ((e) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #e); \
-  } while (0)
 
 #define CHECKPOINT_FORMAT "sphwave checkpoint 1"
 
@@ -53,45 +47,6 @@ PetscErrorCode CheckpointOptionsRead(MPI_Comm comm, const SPHParams *par, Checkp
   PetscCheck(ck->wall >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_wall %g must be >= 0 min", (double)ck->wall);
   PetscCheck(strlen(ck->dir) + 32 < sizeof(ck->dir), comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_dir %s is too long", ck->dir);
   PetscCall(PetscTime(&ck->last));
-  PetscFunctionReturn(0);
-}
-
-/* ---- signals: the handler only records which one came; the run acts on it at the end of a step ---- */
-static volatile sig_atomic_t caught = 0;
-
-static void OnSignal(int sig) { caught = sig; }
-
-PetscErrorCode CheckpointSignalsInstall(void)
-{
-  struct sigaction sa;
-
-  PetscFunctionBeginUser;
-  memset(&sa, 0, sizeof(sa));
-  sa.sa_handler = OnSignal;
-  sa.sa_flags   = SA_RESTART; /* a signal during I/O or MPI must not fail the call */
-  sigemptyset(&sa.sa_mask);
-  PetscCheck(sigaction(SIGTERM, &sa, NULL) == 0 && sigaction(SIGUSR1, &sa, NULL) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "Cannot install the signal handler: %s", strerror(errno));
-  PetscFunctionReturn(0);
-}
-
-const char *CheckpointSignalName(int sig) { return sig == SIGTERM ? "TERM" : (sig == SIGUSR1 ? "USR1" : "?"); }
-
-PetscErrorCode CheckpointDue(Sim *sim, PetscBool *write, int *sig)
-{
-  CheckpointOptions *ck   = &sim->ckpt;
-  int                f[2] = {(int)caught, 0};
-
-  PetscFunctionBeginUser;
-  if (ck->wall > 0 && sim->rank == 0) { /* rank 0's clock decides, so the ranks agree */
-    PetscLogDouble now;
-    PetscCall(PetscTime(&now));
-    f[1] = now - ck->last >= 60.0 * ck->wall;
-  }
-  /* one reduction of two ints per step: a signal to any rank (Slurm signals all, mpirun forwards USR1) stops all */
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, f, 2, MPI_INT, MPI_MAX, sim->comm));
-  *sig   = f[0];
-  *write = f[0] || f[1] ? PETSC_TRUE : PETSC_FALSE;
-  if (ck->interval > 0 && sim->t >= sim->run.next_ckpt - 1e-9 * PetscMax(1.0, sim->run.next_ckpt)) *write = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 
@@ -215,55 +170,37 @@ static PetscErrorCode ReadText(MPI_Comm comm, const char *file, hid_t loc, hid_t
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_t pathlen)
+PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, const char *grids, const CheckpointOptions *ck, char *pathout, size_t pathlen)
 {
-  CheckpointOptions *ck = &sim->ckpt;
-  ParticleView       P;
-  char               path[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN], prev[PETSC_MAX_PATH_LEN], *opts, csvnames[SPH_MAX_CSV * 64] = "", failed[PETSC_MAX_PATH_LEN] = "";
-  PetscInt64         nloc, off = 0, N, *slab, csvn = 0, nguarded = 0;
-  long long          csvlen[SPH_MAX_CSV];
-  PetscReal          vmax;
-  hid_t              fapl, f, g, dxpl;
-  int                err = 0;
+  ParticleView P;
+  char         path[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN], prev[PETSC_MAX_PATH_LEN], *opts, failed[PETSC_MAX_PATH_LEN] = "";
+  PetscInt64   nloc, off = 0, N, *slab;
+  PetscMPIInt  rank, size;
+  hid_t        fapl, f, g, dxpl;
+  int          err = 0;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(SimLogEvents.checkpoint, 0, 0, 0, 0));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/checkpoint.h5", ck->dir));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s/checkpoint.h5.tmp", ck->dir));
   PetscCall(PetscSNPrintf(prev, sizeof(prev), "%s/checkpoint.prev.h5", ck->dir));
-  if (sim->rank == 0) err = SPHMakeDirs(ck->dir, failed, sizeof(failed));
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, sim->comm));
-  PetscCheck(!err, sim->comm, PETSC_ERR_FILE_OPEN, "-checkpoint_dir %s: cannot create the directory %s (%s)", ck->dir, failed, strerror(err));
-  if (sim->rank == 0) { /* the CSV files as long as they are now: a restart cuts them back to this */
-    const char *names[SPH_MAX_CSV];
-    PetscInt    n;
-    PetscCall(CSVLengths(&n, names, csvlen));
-    csvn = n;
-    for (PetscInt k = 0; k < n; k++) {
-      PetscCall(PetscStrlcat(csvnames, names[k], sizeof(csvnames)));
-      PetscCall(PetscStrlcat(csvnames, "\n", sizeof(csvnames)));
-    }
-  }
-  PetscCallMPI(MPI_Bcast(&csvn, 1, MPIU_INT64, 0, sim->comm));
-  PetscCallMPI(MPI_Bcast(csvlen, (PetscMPIInt)csvn, MPI_LONG_LONG, 0, sim->comm));
-  PetscCallMPI(MPI_Allreduce(&sim->vmax_prev, &vmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
-  {
-    PetscInt64 n = sim->nguarded;
-    PetscCallMPI(MPI_Allreduce(&n, &nguarded, 1, MPIU_INT64, MPI_SUM, sim->comm));
-  }
+  if (rank == 0) err = SPHMakeDirs(ck->dir, failed, sizeof(failed));
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_OPEN, "-checkpoint_dir %s: cannot create the directory %s (%s)", ck->dir, failed, strerror(err));
 
-  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(ParticlesGetView(sw, &P));
   nloc = P.n;
-  PetscCallMPI(MPI_Exscan(&nloc, &off, 1, MPIU_INT64, MPI_SUM, sim->comm));
-  if (sim->rank == 0) off = 0;
-  PetscCall(PetscMalloc1(sim->size + 1, &slab));
+  PetscCallMPI(MPI_Exscan(&nloc, &off, 1, MPIU_INT64, MPI_SUM, comm));
+  if (rank == 0) off = 0;
+  PetscCall(PetscMalloc1(size + 1, &slab));
   slab[0] = 0;
-  PetscCallMPI(MPI_Allgather(&nloc, 1, MPIU_INT64, slab + 1, 1, MPIU_INT64, sim->comm));
-  for (PetscMPIInt r = 0; r < sim->size; r++) slab[r + 1] += slab[r];
-  N = slab[sim->size];
+  PetscCallMPI(MPI_Allgather(&nloc, 1, MPIU_INT64, slab + 1, 1, MPIU_INT64, comm));
+  for (PetscMPIInt r = 0; r < size; r++) slab[r + 1] += slab[r];
+  N = slab[size];
 
   H5CHK(fapl = H5Pcreate(H5P_FILE_ACCESS));
-  H5CHK(H5Pset_fapl_mpio(fapl, sim->comm, MPI_INFO_NULL));
+  H5CHK(H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL));
   H5CHK(H5Pset_all_coll_metadata_ops(fapl, 1));
   H5CHK(H5Pset_coll_metadata_write(fapl, 1));
   H5CHK(f = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
@@ -272,40 +209,34 @@ PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_
   H5CHK(H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE));
 
   { /* the scalars; the scene's hooks are pure functions of t, so t restores the wavemaker and the tank's motion */
-    const PetscInt64 grid[4] = {sim->dec.M, sim->dec.N, sim->dec.pm, sim->dec.pn}, laid[2] = {sim->mig.inv.nfluid + sim->nremoved, sim->mig.inv.nbound};
-    const PetscReal  geom[9] = {sim->scene.lo[0], sim->scene.lo[1], sim->scene.hi[0], sim->scene.hi[1], sim->scene.tank_lo[0], sim->scene.tank_lo[1], sim->scene.tank_hi[0], sim->scene.tank_hi[1], sim->par.dx};
-    PetscInt64       cuts[2 * 1024];
-    const RunCounters *rc = &sim->run;
-    PetscCheck(sim->dec.pm + sim->dec.pn + 2 <= 2048, sim->comm, PETSC_ERR_SUP, "Rank grid %" PetscInt_FMT " x %" PetscInt_FMT " too large for the checkpoint", sim->dec.pm, sim->dec.pn);
-    for (PetscInt i = 0; i <= sim->dec.pm; i++) cuts[i] = sim->dec.cx[i];
-    for (PetscInt j = 0; j <= sim->dec.pn; j++) cuts[sim->dec.pm + 1 + j] = sim->dec.cy[j];
+    const RunCounters *rc = &st->run;
     {
-      hid_t s, a, st;
-      H5CHK(st = H5Tcopy(H5T_C_S1));
-      H5CHK(H5Tset_size(st, sizeof(CHECKPOINT_FORMAT)));
+      hid_t s, a, ty;
+      H5CHK(ty = H5Tcopy(H5T_C_S1));
+      H5CHK(H5Tset_size(ty, sizeof(CHECKPOINT_FORMAT)));
       H5CHK(s = H5Screate(H5S_SCALAR));
-      H5CHK(a = H5Acreate2(f, "format", st, s, H5P_DEFAULT, H5P_DEFAULT));
-      H5CHK(H5Awrite(a, st, CHECKPOINT_FORMAT));
+      H5CHK(a = H5Acreate2(f, "format", ty, s, H5P_DEFAULT, H5P_DEFAULT));
+      H5CHK(H5Awrite(a, ty, CHECKPOINT_FORMAT));
       H5CHK(H5Aclose(a));
       H5CHK(H5Sclose(s));
-      H5CHK(H5Tclose(st));
+      H5CHK(H5Tclose(ty));
     }
-    PetscCall(AttrReal(f, "t", sim->t));
-    PetscCall(AttrReal(f, "dt", sim->dt));
-    PetscCall(AttrReal(f, "vmax_prev", vmax));
-    PetscCall(AttrReal(f, "imbalance_cut", sim->imbalance_cut));
-    PetscCall(AttrInt(f, "step", sim->step));
-    PetscCall(AttrInt(f, "nremoved", sim->nremoved));
-    PetscCall(AttrInt(f, "nguarded", nguarded));
-    PetscCall(AttrInt(f, "nrebalance", sim->nrebalance));
-    PetscCall(AttrInt(f, "migrations", sim->mig.count));
-    PetscCall(AttrInt(f, "migrate_force", sim->mig.force));
-    PetscCall(AttrInt(f, "ranks", sim->size));
-    PetscCall(AttrWrite(f, "grid", H5T_NATIVE_INT64, 4, grid));
-    PetscCall(AttrWrite(f, "cuts", H5T_NATIVE_INT64, (hsize_t)(sim->dec.pm + sim->dec.pn + 2), cuts));
-    PetscCall(AttrWrite(f, "slab", H5T_NATIVE_INT64, (hsize_t)sim->size + 1, slab));
-    PetscCall(AttrWrite(f, "laid", H5T_NATIVE_INT64, 2, laid));
-    PetscCall(AttrWrite(f, "geometry", H5T_NATIVE_DOUBLE, 9, geom));
+    PetscCall(AttrReal(f, "t", st->t));
+    PetscCall(AttrReal(f, "dt", st->dt));
+    PetscCall(AttrReal(f, "vmax_prev", st->vmax_prev));
+    PetscCall(AttrReal(f, "imbalance_cut", st->imbalance_cut));
+    PetscCall(AttrInt(f, "step", st->step));
+    PetscCall(AttrInt(f, "nremoved", st->nremoved));
+    PetscCall(AttrInt(f, "nguarded", st->nguarded));
+    PetscCall(AttrInt(f, "nrebalance", st->nrebalance));
+    PetscCall(AttrInt(f, "migrations", st->migrations));
+    PetscCall(AttrInt(f, "migrate_force", st->migrate_force));
+    PetscCall(AttrInt(f, "ranks", size));
+    PetscCall(AttrWrite(f, "grid", H5T_NATIVE_INT64, 4, st->grid));
+    PetscCall(AttrWrite(f, "cuts", H5T_NATIVE_INT64, (hsize_t)(st->grid[2] + st->grid[3] + 2), st->cuts));
+    PetscCall(AttrWrite(f, "slab", H5T_NATIVE_INT64, (hsize_t)size + 1, slab));
+    PetscCall(AttrWrite(f, "laid", H5T_NATIVE_INT64, 2, st->scene.laid));
+    PetscCall(AttrWrite(f, "geometry", H5T_NATIVE_DOUBLE, 9, st->scene.geometry));
     PetscCall(AttrInt(f, "nsnap", rc->nsnap));
     PetscCall(AttrReal(f, "next_snap", rc->next_snap));
     PetscCall(AttrReal(f, "next_diag", rc->next_diag));
@@ -314,16 +245,16 @@ PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_
     PetscCall(AttrReal(f, "runup_max", rc->runup_max));
     PetscCall(AttrReal(f, "wall_seconds", rc->wall));
     PetscCall(AttrInt(f, "restarts", rc->restarts));
-    PetscCall(AttrInt(f, "csv_count", csvn));
-    if (csvn) PetscCall(AttrWrite(f, "csv_bytes", H5T_NATIVE_INT64, (hsize_t)csvn, csvlen));
+    PetscCall(AttrInt(f, "csv_count", st->ncsv));
+    if (st->ncsv) PetscCall(AttrWrite(f, "csv_bytes", H5T_NATIVE_INT64, (hsize_t)st->ncsv, st->csv_bytes));
   }
   H5CHK(g = H5Gcreate2(f, "run", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  PetscCall(WriteText(sim->comm, g, dxpl, "scene", sim->scene.name));
+  PetscCall(WriteText(comm, g, dxpl, "scene", st->scene.name));
   PetscCall(PetscOptionsGetAll(NULL, &opts)); /* for the record: what the run was started with */
-  PetscCall(WriteText(sim->comm, g, dxpl, "options", opts));
+  PetscCall(WriteText(comm, g, dxpl, "options", opts));
   PetscCall(PetscFree(opts));
-  PetscCall(WriteText(sim->comm, g, dxpl, "xdmf_grids", grids));
-  PetscCall(WriteText(sim->comm, g, dxpl, "csv_names", csvnames));
+  PetscCall(WriteText(comm, g, dxpl, "xdmf_grids", grids));
+  PetscCall(WriteText(comm, g, dxpl, "csv_names", st->csv_names));
   H5CHK(H5Gclose(g));
 
   H5CHK(g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
@@ -333,174 +264,139 @@ PetscErrorCode CheckpointWrite(Sim *sim, const char *grids, char *pathout, size_
     if (!(fl->flags & SPH_FIELD_CHECKPOINT)) continue;
     PetscCall(WriteRows(g, dxpl, fl->name, ft, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, ParticleFieldArray(&P, fl)));
   }
-  /* the positions at the last migration decide when the next one comes */
   H5CHK(H5Gclose(g));
-  PetscCall(SimRestoreParticles(sim, &P));
+  PetscCall(ParticlesRestoreView(sw, &P));
   H5CHK(H5Pclose(dxpl));
   H5CHK(H5Fclose(f)); /* collective: every rank's slab is in the file */
   PetscCall(PetscFree(slab));
-  if (sim->rank == 0) {
+  if (rank == 0) {
     if (access(path, F_OK) == 0 && rename(path, prev) != 0) err = errno;
     if (!err && rename(tmp, path) != 0) err = errno;
   }
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, sim->comm));
-  PetscCheck(!err, sim->comm, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s: %s", tmp, path, strerror(err));
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s: %s", tmp, path, strerror(err));
   if (pathout) PetscCall(PetscStrncpy(pathout, path, pathlen));
-  PetscCall(PetscTime(&ck->last));
-  PetscCall(PetscLogEventEnd(SimLogEvents.checkpoint, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
-/* The decomposition cut at the checkpoint's cell ranges: weights 1/count per cell make every range weigh 1, so the
-   balancing of DecompRecut reproduces the cuts exactly. */
-static PetscErrorCode RestoreCuts(Sim *sim, const PetscInt64 *cuts)
-{
-  Decomp    *dec = &sim->dec;
-  PetscReal *wx, *wy;
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscMalloc2(dec->M, &wx, dec->N, &wy));
-  for (PetscInt i = 0; i < dec->pm; i++)
-    for (PetscInt64 c = cuts[i]; c < cuts[i + 1]; c++) wx[c] = 1.0 / (PetscReal)(cuts[i + 1] - cuts[i]);
-  for (PetscInt j = 0; j < dec->pn; j++)
-    for (PetscInt64 c = cuts[dec->pm + 1 + j]; c < cuts[dec->pm + 2 + j]; c++) wy[c] = 1.0 / (PetscReal)(cuts[dec->pm + 2 + j] - cuts[dec->pm + 1 + j]);
-  PetscCall(DecompRecut(dec, wx, wy));
-  PetscCall(PetscFree2(wx, wy));
-  for (PetscInt i = 0; i <= dec->pm; i++) PetscCheck(dec->cx[i] == cuts[i], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
-  for (PetscInt j = 0; j <= dec->pn; j++) PetscCheck(dec->cy[j] == cuts[dec->pm + 1 + j], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
-  PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
-  PetscCall(CellListCreate(dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
-  PetscFunctionReturn(0);
-}
-
-/* Input errors for a checkpoint that is not of this scene, naming what differs. */
-static PetscErrorCode CheckScene(Sim *sim, const char *file, const char *scene, const PetscReal *geom, const PetscInt64 *laid)
+/* Input errors for a checkpoint (of scene cs) that is not of this run's scene, naming what differs. */
+static PetscErrorCode CheckScene(MPI_Comm comm, const char *file, const CheckpointScene *cs, const CheckpointScene *now)
 {
   const char *what[9] = {"domain x0", "domain y0", "domain x1", "domain y1", "tank x0", "tank y0", "tank x1", "tank y1", "-sph_dx"};
-  const PetscReal now[9] = {sim->scene.lo[0], sim->scene.lo[1], sim->scene.hi[0], sim->scene.hi[1], sim->scene.tank_lo[0], sim->scene.tank_lo[1], sim->scene.tank_hi[0], sim->scene.tank_hi[1], sim->par.dx};
 
   PetscFunctionBeginUser;
-  PetscCheck(!strcmp(scene, sim->scene.name), sim->comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint is of scene %s, this run's is %s: give the options the run was started with", file, scene, sim->scene.name);
+  PetscCheck(!strcmp(cs->name, now->name), comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint is of scene %s, this run's is %s: give the options the run was started with", file, cs->name, now->name);
   for (int k = 0; k < 9; k++)
-    PetscCheck(PetscAbsReal(geom[k] - now[k]) <= 1e-9 * PetscMax(1.0, PetscAbsReal(now[k])), sim->comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint's %s is %g m, this run's %g m: give the options the run was started with", file, what[k], (double)geom[k], (double)now[k]);
-  PetscCheck(laid[0] == sim->mig.inv.nfluid && laid[1] == sim->mig.inv.nbound, sim->comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint's run laid %lld fluid + %lld boundary particles, this run %" PetscInt_FMT " + %" PetscInt_FMT ": give the options the run was started with", file, (long long)laid[0], (long long)laid[1], sim->mig.inv.nfluid, sim->mig.inv.nbound);
+    PetscCheck(PetscAbsReal(cs->geometry[k] - now->geometry[k]) <= 1e-9 * PetscMax(1.0, PetscAbsReal(now->geometry[k])), comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint's %s is %g m, this run's %g m: give the options the run was started with", file, what[k], (double)cs->geometry[k], (double)now->geometry[k]);
+  PetscCheck(cs->laid[0] == now->laid[0] && cs->laid[1] == now->laid[1], comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint's run laid %lld fluid + %lld boundary particles, this run %lld + %lld: give the options the run was started with", file, (long long)cs->laid[0], (long long)cs->laid[1], (long long)now->laid[0], (long long)now->laid[1]);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CheckpointRead(Sim *sim, const char *file)
+PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointScene *scene, const PetscInt64 grid[4], DM sw, CheckpointState *st)
 {
   hid_t        fapl, f, g, dxpl;
   int          ok = 0;
-  char        *scene, *text;
-  PetscInt64   grid[4], laid[2], ranks, step, nremoved, nguarded = 0, nreb, migrations, force, nsnap, restarts, csvn, *slab, *cuts, off, n;
-  PetscReal    geom[9], t, dt, vmax, imb;
-  long long    csvlen[SPH_MAX_CSV];
-  PetscBool    same;
+  char        *text;
+  PetscInt64   nsnap, restarts, ncsv, ncuts, *slab, off, n;
+  PetscMPIInt  rank, size;
   ParticleView P;
-  RunCounters *rc = &sim->run;
+  RunCounters *rc = &st->run;
 
   PetscFunctionBeginUser;
-  if (sim->rank == 0) ok = access(file, R_OK) == 0 ? (H5Fis_hdf5(file) > 0 ? 2 : 1) : 0;
-  PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, sim->comm));
-  PetscCheck(ok, sim->comm, PETSC_ERR_FILE_OPEN, "-restart %s: cannot read the file", file);
-  PetscCheck(ok == 2, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not an HDF5 file, so not a checkpoint", file);
+  PetscCall(PetscMemzero(st, sizeof(*st)));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  if (rank == 0) ok = access(file, R_OK) == 0 ? (H5Fis_hdf5(file) > 0 ? 2 : 1) : 0;
+  PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm));
+  PetscCheck(ok, comm, PETSC_ERR_FILE_OPEN, "-restart %s: cannot read the file", file);
+  PetscCheck(ok == 2, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not an HDF5 file, so not a checkpoint", file);
   H5CHK(fapl = H5Pcreate(H5P_FILE_ACCESS));
-  H5CHK(H5Pset_fapl_mpio(fapl, sim->comm, MPI_INFO_NULL));
+  H5CHK(H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL));
   H5CHK(H5Pset_all_coll_metadata_ops(fapl, 1));
   H5CHK(f = H5Fopen(file, H5F_ACC_RDONLY, fapl));
   H5CHK(H5Pclose(fapl));
   H5CHK(dxpl = H5Pcreate(H5P_DATASET_XFER));
   H5CHK(H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE));
-  PetscCheck(H5Aexists(f, "format") > 0, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint", file);
+  PetscCheck(H5Aexists(f, "format") > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint", file);
   { /* the format's version: a checkpoint of another layout is refused by name, not misread */
     char  fmt[64] = "";
-    hid_t a, st;
+    hid_t a, ty;
     H5CHK(a = H5Aopen(f, "format", H5P_DEFAULT));
-    H5CHK(st = H5Aget_type(a));
-    if (H5Tget_class(st) == H5T_STRING && H5Tget_size(st) < sizeof(fmt) && !H5Tis_variable_str(st)) H5CHK(H5Aread(a, st, fmt));
-    H5CHK(H5Tclose(st));
+    H5CHK(ty = H5Aget_type(a));
+    if (H5Tget_class(ty) == H5T_STRING && H5Tget_size(ty) < sizeof(fmt) && !H5Tis_variable_str(ty)) H5CHK(H5Aread(a, ty, fmt));
+    H5CHK(H5Tclose(ty));
     H5CHK(H5Aclose(a));
-    PetscCheck(!strcmp(fmt, CHECKPOINT_FORMAT), sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: a checkpoint of format \"%s\", this sphwave reads \"%s\" only", file, fmt, CHECKPOINT_FORMAT);
+    PetscCheck(!strcmp(fmt, CHECKPOINT_FORMAT), comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: a checkpoint of format \"%s\", this sphwave reads \"%s\" only", file, fmt, CHECKPOINT_FORMAT);
   }
-  PetscCheck(H5Lexists(f, "run", H5P_DEFAULT) > 0, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint (no /run)", file);
+  PetscCheck(H5Lexists(f, "run", H5P_DEFAULT) > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint (no /run)", file);
   H5CHK(g = H5Gopen2(f, "run", H5P_DEFAULT));
-  PetscCall(ReadText(sim->comm, file, g, dxpl, "scene", &scene));
-  PetscCall(AttrRead(sim->comm, file, f, "geometry", H5T_NATIVE_DOUBLE, 9, geom));
-  PetscCall(AttrRead(sim->comm, file, f, "laid", H5T_NATIVE_INT64, 2, laid));
-  PetscCall(CheckScene(sim, file, scene, geom, laid));
-  PetscCall(PetscFree(scene));
-  PetscCall(AttrRead(sim->comm, file, f, "t", H5T_NATIVE_DOUBLE, 1, &t));
-  PetscCall(AttrRead(sim->comm, file, f, "dt", H5T_NATIVE_DOUBLE, 1, &dt));
-  PetscCall(AttrRead(sim->comm, file, f, "vmax_prev", H5T_NATIVE_DOUBLE, 1, &vmax));
-  PetscCall(AttrRead(sim->comm, file, f, "imbalance_cut", H5T_NATIVE_DOUBLE, 1, &imb));
-  PetscCall(AttrRead(sim->comm, file, f, "step", H5T_NATIVE_INT64, 1, &step));
-  PetscCall(AttrRead(sim->comm, file, f, "nremoved", H5T_NATIVE_INT64, 1, &nremoved));
-  if (H5Aexists(f, "nguarded") > 0) PetscCall(AttrRead(sim->comm, file, f, "nguarded", H5T_NATIVE_INT64, 1, &nguarded)); /* not in earlier checkpoints */
-  PetscCall(AttrRead(sim->comm, file, f, "nrebalance", H5T_NATIVE_INT64, 1, &nreb));
-  PetscCall(AttrRead(sim->comm, file, f, "migrations", H5T_NATIVE_INT64, 1, &migrations));
-  PetscCall(AttrRead(sim->comm, file, f, "migrate_force", H5T_NATIVE_INT64, 1, &force));
-  PetscCall(AttrRead(sim->comm, file, f, "ranks", H5T_NATIVE_INT64, 1, &ranks));
-  PetscCall(AttrRead(sim->comm, file, f, "grid", H5T_NATIVE_INT64, 4, grid));
-  PetscCall(PetscMalloc2(ranks + 1, &slab, grid[2] + grid[3] + 2, &cuts));
-  PetscCall(AttrRead(sim->comm, file, f, "slab", H5T_NATIVE_INT64, (hsize_t)ranks + 1, slab));
-  PetscCall(AttrRead(sim->comm, file, f, "cuts", H5T_NATIVE_INT64, (hsize_t)(grid[2] + grid[3] + 2), cuts));
-  PetscCall(AttrRead(sim->comm, file, f, "nsnap", H5T_NATIVE_INT64, 1, &nsnap));
-  PetscCall(AttrRead(sim->comm, file, f, "next_snap", H5T_NATIVE_DOUBLE, 1, &rc->next_snap));
-  PetscCall(AttrRead(sim->comm, file, f, "next_diag", H5T_NATIVE_DOUBLE, 1, &rc->next_diag));
-  PetscCall(AttrRead(sim->comm, file, f, "next_probe", H5T_NATIVE_DOUBLE, 1, &rc->next_probe));
-  PetscCall(AttrRead(sim->comm, file, f, "next_checkpoint", H5T_NATIVE_DOUBLE, 1, &rc->next_ckpt));
-  PetscCall(AttrRead(sim->comm, file, f, "runup_max", H5T_NATIVE_DOUBLE, 1, &rc->runup_max));
-  PetscCall(AttrRead(sim->comm, file, f, "wall_seconds", H5T_NATIVE_DOUBLE, 1, &rc->wall));
-  PetscCall(AttrRead(sim->comm, file, f, "restarts", H5T_NATIVE_INT64, 1, &restarts));
-  PetscCall(AttrRead(sim->comm, file, f, "csv_count", H5T_NATIVE_INT64, 1, &csvn));
-  PetscCheck(csvn >= 0 && csvn <= SPH_MAX_CSV, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld CSV files", file, (long long)csvn);
-  if (csvn) PetscCall(AttrRead(sim->comm, file, f, "csv_bytes", H5T_NATIVE_INT64, (hsize_t)csvn, csvlen));
-  PetscCall(ReadText(sim->comm, file, g, dxpl, "csv_names", &text));
-  if (sim->rank == 0) PetscCall(CSVResume(text, (PetscInt)csvn, csvlen));
+  PetscCall(ReadText(comm, file, g, dxpl, "scene", &text));
+  PetscCall(PetscStrncpy(st->scene.name, text, sizeof(st->scene.name)));
   PetscCall(PetscFree(text));
-  PetscCall(ReadText(sim->comm, file, g, dxpl, "xdmf_grids", &rc->grids));
+  PetscCall(AttrRead(comm, file, f, "geometry", H5T_NATIVE_DOUBLE, 9, st->scene.geometry));
+  PetscCall(AttrRead(comm, file, f, "laid", H5T_NATIVE_INT64, 2, st->scene.laid));
+  PetscCall(CheckScene(comm, file, &st->scene, scene));
+  PetscCall(AttrRead(comm, file, f, "t", H5T_NATIVE_DOUBLE, 1, &st->t));
+  PetscCall(AttrRead(comm, file, f, "dt", H5T_NATIVE_DOUBLE, 1, &st->dt));
+  PetscCall(AttrRead(comm, file, f, "vmax_prev", H5T_NATIVE_DOUBLE, 1, &st->vmax_prev));
+  PetscCall(AttrRead(comm, file, f, "imbalance_cut", H5T_NATIVE_DOUBLE, 1, &st->imbalance_cut));
+  PetscCall(AttrRead(comm, file, f, "step", H5T_NATIVE_INT64, 1, &st->step));
+  PetscCall(AttrRead(comm, file, f, "nremoved", H5T_NATIVE_INT64, 1, &st->nremoved));
+  if (H5Aexists(f, "nguarded") > 0) PetscCall(AttrRead(comm, file, f, "nguarded", H5T_NATIVE_INT64, 1, &st->nguarded)); /* not in earlier checkpoints */
+  PetscCall(AttrRead(comm, file, f, "nrebalance", H5T_NATIVE_INT64, 1, &st->nrebalance));
+  PetscCall(AttrRead(comm, file, f, "migrations", H5T_NATIVE_INT64, 1, &st->migrations));
+  PetscCall(AttrRead(comm, file, f, "migrate_force", H5T_NATIVE_INT64, 1, &st->migrate_force));
+  PetscCall(AttrRead(comm, file, f, "ranks", H5T_NATIVE_INT64, 1, &st->ranks));
+  PetscCall(AttrRead(comm, file, f, "grid", H5T_NATIVE_INT64, 4, st->grid));
+  ncuts = st->grid[2] + st->grid[3] + 2;
+  PetscCheck(st->ranks >= 1 && st->grid[2] >= 1 && st->grid[3] >= 1 && ncuts <= CHECKPOINT_MAX_CUTS, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld ranks on a grid of %lld x %lld", file, (long long)st->ranks, (long long)st->grid[2], (long long)st->grid[3]);
+  PetscCall(PetscMalloc1(st->ranks + 1, &slab));
+  PetscCall(AttrRead(comm, file, f, "slab", H5T_NATIVE_INT64, (hsize_t)st->ranks + 1, slab));
+  PetscCall(AttrRead(comm, file, f, "cuts", H5T_NATIVE_INT64, (hsize_t)ncuts, st->cuts));
+  PetscCall(AttrRead(comm, file, f, "nsnap", H5T_NATIVE_INT64, 1, &nsnap));
+  PetscCall(AttrRead(comm, file, f, "next_snap", H5T_NATIVE_DOUBLE, 1, &rc->next_snap));
+  PetscCall(AttrRead(comm, file, f, "next_diag", H5T_NATIVE_DOUBLE, 1, &rc->next_diag));
+  PetscCall(AttrRead(comm, file, f, "next_probe", H5T_NATIVE_DOUBLE, 1, &rc->next_probe));
+  PetscCall(AttrRead(comm, file, f, "next_checkpoint", H5T_NATIVE_DOUBLE, 1, &rc->next_ckpt));
+  PetscCall(AttrRead(comm, file, f, "runup_max", H5T_NATIVE_DOUBLE, 1, &rc->runup_max));
+  PetscCall(AttrRead(comm, file, f, "wall_seconds", H5T_NATIVE_DOUBLE, 1, &rc->wall));
+  PetscCall(AttrRead(comm, file, f, "restarts", H5T_NATIVE_INT64, 1, &restarts));
+  rc->nsnap    = (PetscInt)nsnap;
+  rc->restarts = (PetscInt)restarts;
+  PetscCall(AttrRead(comm, file, f, "csv_count", H5T_NATIVE_INT64, 1, &ncsv));
+  PetscCheck(ncsv >= 0 && ncsv <= SPH_MAX_CSV, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld CSV files", file, (long long)ncsv);
+  st->ncsv = (PetscInt)ncsv;
+  if (ncsv) PetscCall(AttrRead(comm, file, f, "csv_bytes", H5T_NATIVE_INT64, (hsize_t)ncsv, st->csv_bytes));
+  PetscCall(ReadText(comm, file, g, dxpl, "csv_names", &text));
+  PetscCheck(strlen(text) < sizeof(st->csv_names), comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: the CSV files' names are too long", file);
+  PetscCall(PetscStrncpy(st->csv_names, text, sizeof(st->csv_names)));
+  PetscCall(PetscFree(text));
+  PetscCall(ReadText(comm, file, g, dxpl, "xdmf_grids", &rc->grids));
   H5CHK(H5Gclose(g));
-  PetscCheck(slab[ranks] + nremoved == laid[0] + laid[1], sim->comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld particles saved and %lld removed, but %lld laid", file, (long long)slab[ranks], (long long)nremoved, (long long)(laid[0] + laid[1]));
+  PetscCheck(slab[st->ranks] + st->nremoved == st->scene.laid[0] + st->scene.laid[1], comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld particles saved and %lld removed, but %lld laid", file, (long long)slab[st->ranks], (long long)st->nremoved, (long long)(st->scene.laid[0] + st->scene.laid[1]));
 
   /* the same rank grid over the same cells: each rank takes its own slab back, in its order */
-  same = ranks == sim->size && grid[0] == sim->dec.M && grid[1] == sim->dec.N && grid[2] == sim->dec.pm && grid[3] == sim->dec.pn ? PETSC_TRUE : PETSC_FALSE;
-  if (same) {
-    off = slab[sim->rank];
-    n   = slab[sim->rank + 1] - off;
+  st->same = st->ranks == size && st->grid[0] == grid[0] && st->grid[1] == grid[1] && st->grid[2] == grid[2] && st->grid[3] == grid[3] ? PETSC_TRUE : PETSC_FALSE;
+  if (st->same) {
+    off = slab[rank];
+    n   = slab[rank + 1] - off;
   } else {
-    const PetscInt64 N = slab[ranks], q = N / sim->size, r = N % sim->size;
-    off = sim->rank * q + PetscMin(sim->rank, r);
-    n   = q + (sim->rank < r ? 1 : 0);
+    const PetscInt64 N = slab[st->ranks], q = N / size, r = N % size;
+    off = rank * q + PetscMin(rank, r);
+    n   = q + (rank < r ? 1 : 0);
   }
-  PetscCall(DMSwarmSetLocalSizes(sim->sw, (PetscInt)n, 256));
+  PetscCall(DMSwarmSetLocalSizes(sw, (PetscInt)n, 256));
   H5CHK(g = H5Gopen2(f, "particles", H5P_DEFAULT));
-  PetscCall(SimGetParticles(sim, &P));
+  PetscCall(ParticlesGetView(sw, &P));
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *fl = &SPHParticleFields[k];
     if (!(fl->flags & SPH_FIELD_CHECKPOINT)) continue;
-    PetscCall(ReadRows(sim->comm, file, g, dxpl, fl->name, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)off, (hsize_t)n, ParticleFieldArray(&P, fl), NULL));
+    PetscCall(ReadRows(comm, file, g, dxpl, fl->name, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)off, (hsize_t)n, ParticleFieldArray(&P, fl), NULL));
   }
-  PetscCall(SimRestoreParticles(sim, &P));
-  PetscCall(MigratorDestroy(&sim->mig)); /* the invariants of the checkpoint's particles */
-  PetscCall(MigratorCreate(sim->sw, sim->mig.dist, sim->mig.cfl, sim->mig.h, sim->mig.c0, &sim->mig));
+  PetscCall(ParticlesRestoreView(sw, &P));
   H5CHK(H5Gclose(g));
   H5CHK(H5Pclose(dxpl));
   H5CHK(H5Fclose(f));
-
-  sim->t = t; sim->dt = dt; sim->step = (PetscInt)step; sim->vmax_prev = vmax;
-  sim->nremoved = (PetscInt)nremoved; sim->nrebalance = (PetscInt)nreb;
-  sim->nguarded = sim->rank == 0 ? (PetscInt)nguarded : 0;
-  sim->rates_valid = PETSC_FALSE;
-  sim->fault.cause = SPH_HEALTHY;
-  if (same) {
-    PetscCall(RestoreCuts(sim, cuts));
-    sim->imbalance_cut = imb;
-    sim->mig.force     = force ? PETSC_TRUE : PETSC_FALSE;
-  } else PetscCall(SimRedistribute(sim)); /* this run's ranks: cuts balanced on the particles as they are now */
-  sim->mig.count += (PetscInt)migrations;
-  rc->nsnap    = (PetscInt)nsnap;
-  rc->restarts = (PetscInt)restarts + 1;
-  rc->resumed  = PETSC_TRUE;
-  PetscCall(PetscFree2(slab, cuts));
+  PetscCall(PetscFree(slab));
   PetscFunctionReturn(0);
 }

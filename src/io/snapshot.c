@@ -7,6 +7,7 @@
 
 #include <errno.h>
 #include <hdf5.h>
+#include "sph_hdf5.h"
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -18,11 +19,6 @@
   #error "snapshot.c needs a parallel HDF5 build (libhdf5-openmpi-dev)"
 #endif
 
-/* PETSc 3.18 has no public PetscCallHDF5; HDF5 signals failure with any negative herr_t/hid_t. */
-#define H5CHK(e) \
-  do { \
-    if ((e) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #e); \
-  } while (0)
 
 #define XMF_NAME "sphwave.xmf"
 
