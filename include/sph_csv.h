@@ -7,11 +7,12 @@
 
 #define SPH_MAX_CSV 16
 
-/* Opens dir/name for writing rows. Fresh (*resumed false): truncated, the caller writes its header. On a restart
-   whose checkpoint recorded this file (CSVResume): the file cut back to its length at the checkpoint, positioned
-   at its end, *resumed true (the header is there already); if the file is not there (a restart into another
-   directory, to branch a run), it starts fresh. Not collective: the rank that writes calls it. */
-PetscErrorCode CSVOpen(const char *dir, const char *name, FILE **f, PetscBool *resumed);
+/* Opens dir/name for writing rows. Fresh (*resumed false): truncated, and header written as its first line (NULL:
+   the caller writes its own, e.g. a column per gauge). On a restart whose checkpoint recorded this file (CSVResume):
+   the file cut back to its length at the checkpoint, positioned at its end, *resumed true (the header is there
+   already); if the file is not there (a restart into another directory, to branch a run), it starts fresh. resumed
+   may be NULL. Not collective: the rank that writes calls it. */
+PetscErrorCode CSVOpen(const char *dir, const char *name, const char *header, FILE **f, PetscBool *resumed);
 /* Closes a file from CSVOpen (NULL is fine). */
 PetscErrorCode CSVClose(FILE **f);
 /* The open files and their lengths in bytes, flushed (for a checkpoint): *n entries in names[], len[]. */

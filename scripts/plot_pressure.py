@@ -3,7 +3,7 @@
 probe, one line per run (H: the scheme's representative depth, the column height of a dam break), and the force
 on a body (forces.csv) in a last panel when the runs have one.
 
-  scripts/plot_pressure.py OUTDIR [OUTDIR ...] [--y 0.003,0.015,0.03,0.08] [--x X] [--body endwall] [--png FILE]
+  scripts/plot_pressure.py OUTDIR [OUTDIR ...] [--y 0.003,0.015,0.03,0.08] [--x X] [--body end_wall] [--png FILE]
 
 --y picks the probes by height (m), --x by abscissa (default: the rightmost probes, the end wall); the PNG goes to
 the first OUTDIR as pressure.png unless --png says otherwise.
@@ -23,7 +23,7 @@ ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDe
 ap.add_argument('outdirs', nargs='+')
 ap.add_argument('--y', default='0.003,0.015,0.03,0.08')
 ap.add_argument('--x', type=float, default=None)
-ap.add_argument('--body', default='endwall')
+ap.add_argument('--body', default='end_wall')
 ap.add_argument('--png', default=None)
 a = ap.parse_args()
 ys = [float(v) for v in a.y.split(',')]

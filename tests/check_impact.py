@@ -102,7 +102,7 @@ try:
     ys = np.array(sorted(wall))
     prof = np.array([wall[y] for y in ys])
     integral = np.trapz(prof, ys, axis=0)
-    Fx = np.interp(t, f['t_s'], f['Fx_endwall_N_per_m'])
+    Fx = np.interp(t, f['t_s'], f['Fx_end_wall_N_per_m'])
     late = t >= t[-1] - a.settled
     ipk = int(np.argmax(Fx))
     print(f"end-wall force: peak {Fx[ipk]:.1f} N/m at {t[ipk]:.4f} s (probe integral there {integral[ipk]:.1f} N/m); "

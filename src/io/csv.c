@@ -36,10 +36,11 @@ PetscErrorCode CSVResume(const char *names, PetscInt n, const long long *len)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CSVOpen(const char *dir, const char *name, FILE **f, PetscBool *resumed)
+PetscErrorCode CSVOpen(const char *dir, const char *name, const char *header, FILE **f, PetscBool *resumedp)
 {
   char      path[PETSC_MAX_PATH_LEN];
   long long len = -1;
+  PetscBool fresh = PETSC_FALSE, *resumed = resumedp ? resumedp : &fresh;
 
   PetscFunctionBeginUser;
   PetscCheck(nopen < SPH_MAX_CSV && strlen(name) < sizeof(open_csv[0].name), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Too many CSV files (%d) or too long a name: %s", SPH_MAX_CSV, name);
@@ -61,6 +62,7 @@ PetscErrorCode CSVOpen(const char *dir, const char *name, FILE **f, PetscBool *r
     *f = fopen(path, "w");
     PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s (check -output_dir)", path);
     *resumed = PETSC_FALSE;
+    if (header) fprintf(*f, "%s\n", header);
   }
   PetscCall(PetscStrncpy(open_csv[nopen].name, name, sizeof(open_csv[0].name)));
   open_csv[nopen++].f = *f;

@@ -15,9 +15,8 @@ PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out)
   PetscCall(SnapshotWriterCreate(comm, par->output_dir, &out->snap));
   if (out->rank == 0) {
     PetscBool resumed;
-    PetscCall(CSVOpen(par->output_dir, "diagnostics.csv", &out->diag, &resumed));
+    PetscCall(CSVOpen(par->output_dir, "diagnostics.csv", "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles,removed_particles,wall_guarded", &out->diag, &resumed));
     out->continued = resumed;
-    if (!resumed) fprintf(out->diag, "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles,removed_particles,wall_guarded\n");
   }
   PetscFunctionReturn(0);
 }

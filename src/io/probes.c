@@ -72,8 +72,7 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
   PetscFunctionBeginUser;
   PetscCall(ProbesSetFromOptions(comm, par, sc, pr));
   if (pr->nprobe && !pr->rank) {
-    PetscCall(CSVOpen(par->output_dir, "probes.csv", &pr->fp, &resumed));
-    if (!resumed) fprintf(pr->fp, "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry\n");
+    PetscCall(CSVOpen(par->output_dir, "probes.csv", "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry", &pr->fp, &resumed));
   }
   if (pr->nprobe) PetscCall(ProbesLocate(pr, P, par, sc, resumed ? NULL : pr->fp));
   if (pr->rank) PetscFunctionReturn(0);
@@ -83,13 +82,13 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     fprintf(pr->fp, "\n");
   }
   if (pr->ngauge) {
-    PetscCall(CSVOpen(par->output_dir, "gauges.csv", &pr->fg, &resumed));
+    PetscCall(CSVOpen(par->output_dir, "gauges.csv", NULL, &pr->fg, &resumed));
     if (!resumed) {
       fprintf(pr->fg, "t_s");
       for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->fg, ",eta_m_at_x_%.6g_m", (double)pr->gx[g]);
       fprintf(pr->fg, "\n");
     }
-    PetscCall(CSVOpen(par->output_dir, "gauges_top.csv", &pr->ft, &resumed));
+    PetscCall(CSVOpen(par->output_dir, "gauges_top.csv", NULL, &pr->ft, &resumed));
     if (!resumed) {
       fprintf(pr->ft, "# the same gauges by the top (centre + dx/2) of the highest fluid particle within a spacing of the gauge's vertical, above still water (PySPH's sloshing convention; a drop above the water counts)\nt_s");
       for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->ft, ",top_m_at_x_%.6g_m", (double)pr->gx[g]);
@@ -97,7 +96,7 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     }
   }
   if (sc->nbody) {
-    PetscCall(CSVOpen(par->output_dir, "forces.csv", &pr->ff, &resumed));
+    PetscCall(CSVOpen(par->output_dir, "forces.csv", NULL, &pr->ff, &resumed));
     if (!resumed) {
       fprintf(pr->ff, "t_s");
       for (PetscInt b = 0; b < sc->nbody; b++) fprintf(pr->ff, ",Fx_%s_N_per_m,Fy_%s_N_per_m", sc->body[b].name, sc->body[b].name);
@@ -105,12 +104,10 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     }
   }
   if (sc->has_beach) {
-    PetscCall(CSVOpen(par->output_dir, "runup.csv", &pr->fr, &resumed));
-    if (!resumed) fprintf(pr->fr, "t_s,runup_m,x_m,max_runup_m\n");
+    PetscCall(CSVOpen(par->output_dir, "runup.csv", "t_s,runup_m,x_m,max_runup_m", &pr->fr, NULL));
   }
   if (sc->paddle) {
-    PetscCall(CSVOpen(par->output_dir, "paddle.csv", &pr->fw, &resumed));
-    if (!resumed) fprintf(pr->fw, "t_s,X_m,V_m_s,Fx_N_per_m,Fy_N_per_m\n");
+    PetscCall(CSVOpen(par->output_dir, "paddle.csv", "t_s,X_m,V_m_s,Fx_N_per_m,Fy_N_per_m", &pr->fw, NULL));
   }
   PetscFunctionReturn(0);
 }

@@ -99,7 +99,7 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
   scene->monitor    = DamBreakMonitor;
   scene->destroy    = DamBreakDestroy;
   TankSetExtent(&c->tank, par, scene);
-  PetscCall(SceneAddBody(comm, scene, "endwall", PETSC_FALSE, &c->tank.endwall_body)); /* the wall the surge hits */
+  PetscCall(SceneAddBody(comm, scene, "end_wall", PETSC_FALSE, &c->tank.endwall_body)); /* the wall the surge hits */
   c->dx = par->dx;
   {
     const PetscReal box[4] = {0, c->tank.length, 0, c->tank.height};

@@ -118,12 +118,9 @@ PetscErrorCode SceneGuardAt(Scene *scene, PetscReal t, PetscReal dx, SPHGuard *g
 
 PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *header, FILE **f)
 {
-  PetscBool resumed;
-
   PetscFunctionBeginUser;
   if (*f) PetscFunctionReturn(0);
-  PetscCall(CSVOpen(par->output_dir, name, f, &resumed));
-  if (!resumed) fprintf(*f, "%s\n", header);
+  PetscCall(CSVOpen(par->output_dir, name, header, f, NULL));
   PetscFunctionReturn(0);
 }
 
