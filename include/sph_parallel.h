@@ -149,9 +149,9 @@ typedef struct {
   PetscBool  force;               /* migrate at the next test whatever the drift (particles were removed) */
 } Migrator;
 
-/* Records the invariants of the swarm as laid. */
+/* Records the invariants of the swarm as laid (again: of the particles a restart read). A Migrator holds no memory,
+   so it has nothing to destroy. */
 PetscErrorCode MigratorCreate(DM sw, PetscReal dist, PetscReal cfl, PetscReal h, PetscReal c0, Migrator *mg);
-PetscErrorCode MigratorDestroy(Migrator *mg);
 /* Migrates if some particle may be more than dist beyond a face its rank shares with another after the coming step
    (vmax: the fastest speed of the last step on this rank); errors naming the step and time if a position is not finite or the particle set changed. *moved: some
    particle changed rank (only then does the local order change). */

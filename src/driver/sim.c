@@ -538,7 +538,6 @@ PetscErrorCode SimDestroy(Sim **simp)
   PetscCall(SPHSlotsDestroy(&sim->slots));
   PetscCall(CellListDestroy(&sim->cl));
   PetscCall(HaloDestroy(&sim->halo));
-  PetscCall(MigratorDestroy(&sim->mig));
   PetscCall(DecompDestroy(&sim->dec));
   PetscCall(SceneDestroy(&sim->scene));
   PetscCall(PetscFree(sim));

@@ -68,13 +68,6 @@ PetscErrorCode MigratorRemove(Migrator *mg, DM sw, PetscInt n, const PetscInt *i
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MigratorDestroy(Migrator *mg)
-{
-  PetscFunctionBeginUser;
-  (void)mg;
-  PetscFunctionReturn(0);
-}
-
 /* Each particle's owner into DMSwarm_rank; *nmove: the particles of all ranks whose owner is another rank. */
 static PetscErrorCode Owners(DM sw, const Decomp *dec, PetscInt *nmove)
 {
