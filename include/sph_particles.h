@@ -49,9 +49,11 @@ static inline void **ParticleFieldSlot(ParticleView *P, const ParticleField *f) 
 /* Bytes of one particle's entry of field f. */
 size_t ParticleFieldSize(const ParticleField *f);
 
-/* Capacity of a buffer of per-particle entries that must hold need: the first allocation (old = 0) leaves 1/16
-   for the counts to drift, a later growth 1/4, so memory stays close to the particles' own and regrowth is rare. */
-static inline PetscInt ParticleCapacity(PetscInt old, PetscInt need) { return need + (old ? need / 4 : need / 16) + 64; }
+/* The one growth rule of every buffer (particles, pairs, ghosts, lists being filled): the capacity of a buffer of
+   capacity old that must hold need entries. The first allocation (old = 0) leaves 1/16 for the counts to drift, a
+   later growth at least 1/4 of need and half of old, so memory stays close to what it holds, regrowth is rare, and
+   a buffer filled one entry at a time grows geometrically. */
+static inline PetscInt ParticleCapacity(PetscInt old, PetscInt need) { return need + (old ? PetscMax(need / 4, old / 2) : need / 16) + 64; }
 
 /* Registers every field of the table in a DMSWARM_BASIC swarm (then finalises the registration). */
 PetscErrorCode ParticlesRegisterFields(DM sw);

@@ -45,16 +45,25 @@ CASES = [  # extra options, expected status, pattern that must be in the output,
 fails = []
 
 
-def case(c):
-    extra = c[0]
-    return subprocess.run(base + extra, capture_output=True, text=True, timeout=300)
+def case_dir(k):
+    """Each case's own output directory, holding an earlier run's summary.json (two cases at once must not share
+    one: both would write its sphwave.xmf)."""
+    d = os.path.join(work, f'input_out_{k}')
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, 'summary.json'), 'w') as f:
+        f.write('{"earlier": "run"}\n')
+    return d
+
+
+def case(k):
+    return subprocess.run([a if a != outdir else case_dir(k) for a in base] + CASES[k][0], capture_output=True, text=True, timeout=300)
 
 
 # two at a time: each is mostly start-up, so the pair shares 2 cores well
 from concurrent.futures import ThreadPoolExecutor
 with ThreadPoolExecutor(max_workers=2) as pool:
-    results = list(pool.map(case, CASES))
-for (extra, status, pattern, banner), run in zip(CASES, results):
+    results = list(pool.map(case, range(len(CASES))))
+for k, ((extra, status, pattern, banner), run) in enumerate(zip(CASES, results)):
     out = run.stdout + run.stderr
     what = ' '.join(extra)
     if status is not None and run.returncode != status:
@@ -67,9 +76,9 @@ for (extra, status, pattern, banner), run in zip(CASES, results):
         fails.append(f'{what}: PETSc\'s error banner is shown:\n{out}')
     if status == 1 and len(re.findall(r'^sphwave: error:', out, re.M)) != 1:
         fails.append(f'{what}: the error line is not printed exactly once:\n{out}')
+    if status == 1 and open(os.path.join(work, f'input_out_{k}', 'summary.json')).read() != '{"earlier": "run"}\n':
+        fails.append(f'{what}: the earlier summary.json was overwritten')
     print(f'{what}: exit {run.returncode}: ' + (re.search(pattern, out, re.M).group(0) if re.search(pattern, out, re.M) else '?'))
-if open(keep).read() != '{"earlier": "run"}\n':
-    fails.append('a run that stopped on bad input overwrote the earlier summary.json in its output directory')
 # warnings, and the run goes on: a depth and a solitary wave of under 5 spacings, a slow sound speed
 run = subprocess.run([mpiexec, '-n', '1', sphwave, '-options_file', os.path.join(root, 'input', 'breaking.opts'), '-sph_dx', '0.06',
                       '-sph_bcoef', '100', '-dry_run', '-output_dir', os.path.join(work, 'input_warn')], capture_output=True, text=True, timeout=120)

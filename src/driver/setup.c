@@ -65,7 +65,7 @@ static PetscErrorCode LayEmit(ParticleSink *sink, PetscReal x, PetscReal y, Pets
   const PetscInt64 id = s->next_id++;
   if (DecompOwner(s->dec, x, y) != s->rank) PetscFunctionReturn(0);
   if (s->n == s->cap) {
-    PetscInt    ncap = 2 * s->cap + 1024;
+    PetscInt    ncap = ParticleCapacity(s->cap, s->n + 1);
     PetscReal  *nb;
     PetscInt   *nk;
     PetscInt64 *ng;

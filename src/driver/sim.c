@@ -311,7 +311,7 @@ static PetscErrorCode PushLeaver(Sim *sim, PetscInt p)
   PetscFunctionBeginUser;
   if (sim->nleave == sim->cap_leave) {
     PetscInt *n;
-    sim->cap_leave = 2 * sim->cap_leave + 64;
+    sim->cap_leave = ParticleCapacity(sim->cap_leave, sim->nleave + 1);
     PetscCall(PetscMalloc1(sim->cap_leave, &n));
     PetscCall(PetscArraycpy(n, sim->leave, sim->nleave));
     PetscCall(PetscFree(sim->leave));

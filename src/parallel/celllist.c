@@ -189,7 +189,7 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
           const PetscInt d = di + gx * dj;
           if (!cl->owned[c] && !cl->owned[d]) continue;
           const PetscInt jend = fi ? start[d + 1] : fend[d];
-          if (np + (jend - start[d]) + 4 > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, 2 * cl->pcap + (jend - start[d]) + 16 * cl->n)); /* room for this whole cell's worth */
+          if (np + (jend - start[d]) + 4 > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, ParticleCapacity(cl->pcap, np + (jend - start[d]) + 4 + 16 * cl->n))); /* room for this whole cell's worth */
           np = ListNear(cl, xi, yi, oi, o == 0 ? i + 1 : start[d], jend, rl2, np);
         }
       }
@@ -238,7 +238,7 @@ PetscErrorCode CellListBuildWallPairs(CellList *cl, PetscReal rl2)
         for (PetscInt dj = PetscMax(cj - 1, 0); dj <= PetscMin(cj + 1, gy - 1); dj++) {
           for (PetscInt di = PetscMax(ci - 1, 0); di <= PetscMin(ci + 1, gx - 1); di++) {
             const PetscInt d = di + gx * dj;
-            if (np + (fend[d] - start[d]) > cl->wjcap) PetscCall(GrowIndices(&cl->wj, &cl->wjcap, np, 2 * cl->wjcap + (fend[d] - start[d]) + 64)); /* room for this cell's fluid */
+            if (np + (fend[d] - start[d]) > cl->wjcap) PetscCall(GrowIndices(&cl->wj, &cl->wjcap, np, ParticleCapacity(cl->wjcap, np + (fend[d] - start[d])))); /* room for this cell's fluid */
             for (PetscInt j = start[d]; j < fend[d]; j++) {
               const PetscReal dx = xi - x[j], dy = yi - y[j];
               if (dx * dx + dy * dy < rl2) cl->wj[np++] = j;

@@ -52,7 +52,7 @@ static PetscErrorCode Reserve(char **buf, PetscInt *cap, PetscInt need, size_t r
   PetscFunctionBeginUser;
   if (need <= *cap) PetscFunctionReturn(0);
   PetscCall(PetscFree(*buf));
-  *cap = need + need / 4 + 64;
+  *cap = ParticleCapacity(*cap, need);
   PetscCall(PetscMalloc((size_t)*cap * recsize, buf));
   PetscFunctionReturn(0);
 }

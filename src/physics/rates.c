@@ -25,7 +25,7 @@ static PetscErrorCode ReserveOrdered(SPHSlots *S, const CellList *cl)
   PetscFunctionBeginUser;
   if (need > S->nbrcap) {
     PetscCall(PetscFree(S->nbr));
-    S->nbrcap = need + need / 4 + 16;
+    S->nbrcap = ParticleCapacity(S->nbrcap, need);
     PetscCall(PetscMalloc1(S->nbrcap, &S->nbr));
   }
   PetscFunctionReturn(0);

@@ -129,7 +129,7 @@ static PetscErrorCode BufferEmit(ParticleSink *sink, PetscReal x, PetscReal y, P
   PetscFunctionBeginUser;
   if (B->n == B->cap) {
     PointBuffer N = *B;
-    N.cap         = 2 * B->cap + 1024;
+    N.cap         = ParticleCapacity(B->cap, B->n + 1);
     PetscCall(PetscMalloc5(N.cap, &N.x, N.cap, &N.y, N.cap, &N.rho, N.cap, &N.kind, N.cap, &N.body));
     PetscCall(PetscArraycpy(N.x, B->x, B->n));
     PetscCall(PetscArraycpy(N.y, B->y, B->n));

@@ -37,7 +37,7 @@ PetscErrorCode SceneLoadMotion(MPI_Comm comm, const char *option, const char *pa
           break;
         }
         if (n == cap) {
-          cap = cap ? 2 * cap : 256;
+          cap = ParticleCapacity(cap, n + 1);
           buf = realloc(buf, 2 * (size_t)cap * sizeof(double));
           PetscCheck(buf, PETSC_COMM_SELF, PETSC_ERR_MEM, "Out of memory reading %s", path);
         }

@@ -88,7 +88,7 @@ PetscErrorCode SceneAddSolid(Scene *scene, const SPHPolygon *P, PetscInt body)
   PetscCheck(body == SPH_NO_BODY || (body >= 0 && body < scene->nbody && scene->body[body].moving), PETSC_COMM_SELF, PETSC_ERR_PLIB, "A solid's outline is carried by body %" PetscInt_FMT ", which is not a moving body", body);
   if (scene->nsolid == scene->capsolid) {
     SceneSolid *n;
-    scene->capsolid = 2 * scene->capsolid + 8;
+    scene->capsolid = ParticleCapacity(scene->capsolid, scene->nsolid + 1);
     PetscCall(PetscMalloc1(scene->capsolid, &n));
     if (scene->nsolid) PetscCall(PetscArraycpy(n, scene->solid, scene->nsolid));
     PetscCall(PetscFree(scene->solid));

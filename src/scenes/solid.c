@@ -37,7 +37,7 @@ static PetscErrorCode HashAdd(PointHash *H, PetscReal x, PetscReal y)
 {
   PetscFunctionBeginUser;
   if (H->n == H->cap) {
-    PetscInt   ncap = 2 * H->cap + 256, *nn;
+    PetscInt   ncap = ParticleCapacity(H->cap, H->n + 1), *nn;
     PetscReal *nx, *ny;
     PetscCall(PetscMalloc3(ncap, &nn, ncap, &nx, ncap, &ny));
     PetscCall(PetscArraycpy(nn, H->next, H->n));
