@@ -104,9 +104,8 @@ PetscErrorCode SimRestart(Sim *sim, const char *file);
 /* Collective: a checkpoint of the simulation as it is now, in sim->ckpt.dir (grids: the XDMF elements of the
    snapshots so far, from rank 0; path, may be NULL, gets the file's name). */
 PetscErrorCode SimCheckpointWrite(Sim *sim, const char *grids, char *path, size_t len);
-/* Collective, once per step: whether a checkpoint is due (interval, wall clock or a signal, agreed by all ranks
-   with one small reduction) and the signal that asks the run to stop afterwards (0: none). */
-PetscErrorCode SimCheckpointDue(Sim *sim, PetscBool *write, int *sig);
+/* The signal (SIGTERM, SIGUSR1) this rank has received since the start, 0 if none: the run loop acts on it. */
+int SimSignalCaught(void);
 /* SIGTERM and SIGUSR1 (what batch systems send before a time limit) only set a flag from now on; replaces PETSc's
    handler of SIGTERM (PETSc installs it once, in PetscInitialize, and does not touch SIGUSR1). */
 PetscErrorCode SimSignalsInstall(void);

@@ -1,6 +1,6 @@
-/* Checkpoints from the driver's side: when one is due (an interval, the wall clock or a signal from the batch
-   system), the CheckpointState io writes filled from the simulation, and the simulation restored from the one io
-   read (src/io/checkpoint.c reads and writes the file). */
+/* Checkpoints from the driver's side: the signals of the batch system (recorded here, acted on by the run loop's
+   CheckpointDue in run.c), the CheckpointState io writes filled from the simulation, and the simulation restored
+   from the one io read (src/io/checkpoint.c reads and writes the file). */
 #include <errno.h>
 #include <signal.h>
 #include <string.h>
@@ -28,24 +28,7 @@ PetscErrorCode SimSignalsInstall(void)
 
 const char *SimSignalName(int sig) { return sig == SIGTERM ? "TERM" : (sig == SIGUSR1 ? "USR1" : "?"); }
 
-PetscErrorCode SimCheckpointDue(Sim *sim, PetscBool *write, int *sig)
-{
-  CheckpointOptions *ck   = &sim->ckpt;
-  int                f[2] = {(int)caught, 0};
-
-  PetscFunctionBeginUser;
-  if (ck->wall > 0 && sim->rank == 0) { /* rank 0's clock decides, so the ranks agree */
-    PetscLogDouble now;
-    PetscCall(PetscTime(&now));
-    f[1] = now - ck->last >= 60.0 * ck->wall;
-  }
-  /* one reduction of two ints per step: a signal to any rank (Slurm signals all, mpirun forwards USR1) stops all */
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, f, 2, MPI_INT, MPI_MAX, sim->comm));
-  *sig   = f[0];
-  *write = f[0] || f[1] ? PETSC_TRUE : PETSC_FALSE;
-  if (ck->interval > 0 && sim->t >= sim->run.next_ckpt - 1e-9 * PetscMax(1.0, sim->run.next_ckpt)) *write = PETSC_TRUE;
-  PetscFunctionReturn(0);
-}
+int SimSignalCaught(void) { return (int)caught; }
 
 /* ---- the record ---- */
 /* What a checkpoint of this run is checked against: its scene, geometry and the particles it laid. */

@@ -9,6 +9,26 @@
 /* Due when t has reached the next multiple of the interval; a tiny tolerance absorbs round-off in t. */
 static PetscBool Due(PetscReal t, PetscReal next) { return t >= next - 1e-9 * PetscMax(1.0, PetscAbsReal(next)) ? PETSC_TRUE : PETSC_FALSE; }
 
+/* Collective, once per step: whether a checkpoint is due (interval, wall clock or a signal, agreed by all ranks
+   with one small reduction) and the signal that asks the run to stop afterwards (0: none). */
+static PetscErrorCode CheckpointDue(Sim *sim, PetscBool *write, int *sig)
+{
+  CheckpointOptions *ck   = &sim->ckpt;
+  int                f[2] = {SimSignalCaught(), 0};
+
+  PetscFunctionBeginUser;
+  if (ck->wall > 0 && sim->rank == 0) { /* rank 0's clock decides, so the ranks agree */
+    PetscLogDouble now;
+    PetscCall(PetscTime(&now));
+    f[1] = now - ck->last >= 60.0 * ck->wall;
+  }
+  /* one reduction of two ints per step: a signal to any rank (Slurm signals all, mpirun forwards USR1) stops all */
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, f, 2, MPI_INT, MPI_MAX, sim->comm));
+  *sig   = f[0];
+  *write = f[0] || f[1] || (ck->interval > 0 && Due(sim->t, sim->run.next_ckpt)) ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
 /* Everything that reads the particles without changing them: snapshots, diagnostics, the scene's monitor and the
    instruments, each when due (and all at the end). */
 static PetscErrorCode Measure(Sim *sim, Output *out, Probes *pr, PetscBool done)
@@ -83,7 +103,7 @@ static PetscErrorCode Checkpoint(Sim *sim, Output *out, Probes *pr, PetscLogDoub
   sim->run.next_probe = pr->next;
   sim->run.runup_max  = pr->runup_max;
   sim->run.wall += a - t0; /* the wall time up to here, as the restart will count it */
-  while (sim->ckpt.interval > 0 && sim->t >= sim->run.next_ckpt - 1e-9 * PetscMax(1.0, sim->run.next_ckpt)) sim->run.next_ckpt += sim->ckpt.interval;
+  while (sim->ckpt.interval > 0 && Due(sim->t, sim->run.next_ckpt)) sim->run.next_ckpt += sim->ckpt.interval;
   PetscCall(SnapshotWriterGetGrids(out->snap, &grids));
   PetscCall(SimCheckpointWrite(sim, grids, path, len));
   sim->run.wall -= a - t0;
@@ -125,21 +145,22 @@ PetscErrorCode SimRun(Sim *sim)
   PetscCall(PetscTime(&t0));
   tlast = t0;
   for (;;) {
-    const PetscBool done = (sim->t >= par->tfinal - 1e-12 * PetscMax(1.0, par->tfinal)) || (par->max_steps >= 0 && sim->step >= par->max_steps) ? PETSC_TRUE : PETSC_FALSE;
-    PetscBool       write;
+    const PetscBool at_end = sim->t >= par->tfinal - 1e-12 * PetscMax(1.0, par->tfinal) ? PETSC_TRUE : PETSC_FALSE;
+    const PetscBool done   = at_end || (par->max_steps >= 0 && sim->step >= par->max_steps) ? PETSC_TRUE : PETSC_FALSE;
+    PetscBool       write = PETSC_FALSE;
     if (!measured) PetscCall(Measure(sim, &out, &pr, done));
     measured = PETSC_FALSE;
     if (done) {
       /* a finished run asked for checkpoints leaves one at its end time, so that -restart with a later -sph_tfinal
          carries it on (to the time-stepping error: its last step was cut to land on the end time); not at
          -sph_max_steps */
-      if ((sim->ckpt.interval > 0 || sim->ckpt.wall > 0) && sim->t >= par->tfinal - 1e-12 * PetscMax(1.0, par->tfinal)) {
+      if ((sim->ckpt.interval > 0 || sim->ckpt.wall > 0) && at_end) {
         char path[PETSC_MAX_PATH_LEN];
         PetscCall(Checkpoint(sim, &out, &pr, t0, path, sizeof(path)));
       }
       break;
     }
-    PetscCall(SimCheckpointDue(sim, &write, &sig));
+    PetscCall(CheckpointDue(sim, &write, &sig));
     if (write) { /* only where the next step lists its pairs anew, as a run restarted here does; else a step later */
       PetscBool serves;
       PetscCall(SimListServesNextStep(sim, &serves));
