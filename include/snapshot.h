@@ -17,8 +17,8 @@ typedef struct {
 
 /* Rank-local particle data to write: positions (interleaved x0, y0, x1, y1, ...) and any fields. */
 typedef struct {
-  PetscInt         n;  /* local particle count (may be 0 on some ranks) */
-  const PetscReal *x;  /* 2n: position, m */
+  PetscInt         n; /* local particle count (may be 0 on some ranks) */
+  const PetscReal *x; /* 2n: position, m */
   PetscInt         nfield;
   SnapshotField    field[SNAPSHOT_MAX_FIELDS];
 } SnapshotData;

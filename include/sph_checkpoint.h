@@ -19,7 +19,7 @@ typedef struct {
   PetscLogDouble wall;                                        /* wall seconds of the parts of the run before this one */
   PetscInt       restarts;                                    /* times the run was continued from a checkpoint */
   PetscBool      resumed;                                     /* this part continues a checkpoint */
-  char          *grids;                                       /* resumed, rank 0: XDMF elements of the snapshots so far */
+  char          *grids; /* resumed, rank 0: XDMF elements of the snapshots so far */
 } RunCounters;
 
 /* What a checkpoint must match to be continued by this run: its scene, geometry and the particles it laid. */
@@ -45,29 +45,31 @@ typedef struct {
   PetscInt64      cuts[CHECKPOINT_MAX_CUTS]; /* the cell ranges: x cuts [0, pm], then y cuts [0, pn] */
   PetscBool       same;                      /* CheckpointRead: the ranks and grid are this run's, each rank took
                                                 its own slab back in its order (else a contiguous share) */
-  RunCounters     run;                       /* restarts as written (the driver counts this one); CheckpointWrite
+  RunCounters run;                           /* restarts as written (the driver counts this one); CheckpointWrite
                                                 ignores grids, CheckpointRead allocates it (PetscFree) */
-  PetscInt        ncsv;                      /* the CSV files open at the checkpoint (CSVLengths) */
-  char            csv_names[SPH_MAX_CSV * 64]; /* their names, each followed by a newline */
-  long long       csv_bytes[SPH_MAX_CSV];    /* and their lengths */
+  PetscInt  ncsv;                            /* the CSV files open at the checkpoint (CSVLengths) */
+  char      csv_names[SPH_MAX_CSV * 64];     /* their names, each followed by a newline */
+  long long csv_bytes[SPH_MAX_CSV];          /* and their lengths */
 } CheckpointState;
 
 typedef struct {
-  PetscReal      interval;                 /* simulated s between checkpoints, 0: off */
-  PetscReal      wall;                     /* wall minutes between checkpoints, 0: off */
-  char           dir[PETSC_MAX_PATH_LEN];  /* where checkpoint.h5 goes */
+  PetscReal      interval;                    /* simulated s between checkpoints, 0: off */
+  PetscReal      wall;                        /* wall minutes between checkpoints, 0: off */
+  char           dir[PETSC_MAX_PATH_LEN];     /* where checkpoint.h5 goes */
   char           restart[PETSC_MAX_PATH_LEN]; /* -restart FILE, or "" */
-  PetscLogDouble last;                     /* wall clock of the last checkpoint (or the start), rank 0 */
+  PetscLogDouble last;                        /* wall clock of the last checkpoint (or the start), rank 0 */
 } CheckpointOptions;
 
 /* Reads -checkpoint_interval, -checkpoint_wall, -checkpoint_dir and -restart. */
 PetscErrorCode CheckpointOptionsRead(MPI_Comm comm, const SPHParams *par, CheckpointOptions *ck);
 /* Collective: writes <dir>/checkpoint.h5 of the record, grids (the XDMF elements of the snapshots so far, from
-   rank 0) and the swarm's particles (each rank's slab in its local order), through checkpoint.h5.tmp and a rename once every rank has closed it; the one before becomes
-   checkpoint.prev.h5. path (may be NULL) gets the file's name. */
-PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, const char *grids, const CheckpointOptions *ck, char *path, size_t len);
+   rank 0) and the swarm's particles (each rank's slab in its local order), through checkpoint.h5.tmp and a rename once
+   every rank has closed it; the one before becomes checkpoint.prev.h5. path (may be NULL) gets the file's name. */
+PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, const char *grids,
+                               const CheckpointOptions *ck, char *path, size_t len);
 /* Collective: the record of file, and its particles in the swarm (replacing those there): with the checkpoint's rank
    count and grid (grid: this run's M, N, pm, pn) each rank's own slab, else a contiguous share. The checkpoint must
    be of scene (name, geometry, particles laid): a mismatch is an input error naming it. */
-PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointScene *scene, const PetscInt64 grid[4], DM sw, CheckpointState *st);
+PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointScene *scene, const PetscInt64 grid[4],
+                              DM sw, CheckpointState *st);
 #endif

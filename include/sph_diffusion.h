@@ -19,13 +19,15 @@ static inline void sph_diffusion_hydro_slope(double gamma, double rho0, double h
 }
 
 /* coef = 2 delta h c0; F = (1/r) dW/dr at r; drho_h = rho^H_j - rho^H_i (0 without the correction). */
-static inline double sph_diffusion_rate(double coef, double rho_i, double rho_j, double m_j, double drho_h, double F, double r2, double eta2)
+static inline double sph_diffusion_rate(double coef, double rho_i, double rho_j, double m_j, double drho_h, double F,
+                                        double r2, double eta2)
 {
   return coef * (rho_j - rho_i - drho_h) * (-F) * (r2 / (r2 + eta2)) * (m_j / rho_j);
 }
 
 /* The same with j's volume V_j = m_j / rho_j computed beforehand (bit for bit the same value). */
-static inline double sph_diffusion_rate_v(double coef, double rho_i, double rho_j, double V_j, double drho_h, double F, double r2, double eta2)
+static inline double sph_diffusion_rate_v(double coef, double rho_i, double rho_j, double V_j, double drho_h, double F,
+                                          double r2, double eta2)
 {
   return coef * (rho_j - rho_i - drho_h) * (-F) * (r2 / (r2 + eta2)) * V_j;
 }

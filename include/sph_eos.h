@@ -7,7 +7,10 @@
 static inline double sph_eos_pressure(double rho, double rho0, double B, double gamma)
 {
   const double r = rho / rho0;
-  if (gamma == 7.0) { const double r2 = r * r, r3 = r2 * r; return B * (r3 * r3 * r - 1.0); }
+  if (gamma == 7.0) {
+    const double r2 = r * r, r3 = r2 * r;
+    return B * (r3 * r3 * r - 1.0);
+  }
   return B * (pow(r, gamma) - 1.0);
 }
 

@@ -12,30 +12,32 @@ typedef enum { STROKE_PERIODIC, STROKE_SOLITARY } StrokeType;
 typedef struct {
   WavemakerType type;
   StrokeType    stroke_type;
-  PetscReal     depth;       /* still-water depth d, m */
+  PetscReal     depth; /* still-water depth d, m */
   PetscReal     g;
   PetscReal     period, stroke, ramp, start; /* periodic: T (s), full stroke S (m), ramp (s); start delay (s) */
-  PetscReal     height;      /* periodic: target wave height (m) that set S through Biesel; solitary: H (m) */
-  PetscReal     kd;          /* periodic: k d of the paddle period */
-  PetscReal     hinge;       /* flap: hinge height above the bed (m), may be negative */
-  PetscReal     back;        /* largest excursion behind x = 0 (m): the bed extends under it */
+  PetscReal     height; /* periodic: target wave height (m) that set S through Biesel; solitary: H (m) */
+  PetscReal     kd;     /* periodic: k d of the paddle period */
+  PetscReal     hinge;  /* flap: hinge height above the bed (m), may be negative */
+  PetscReal     back;   /* largest excursion behind x = 0 (m): the bed extends under it */
 } Wavemaker;
 
 PetscErrorCode WavemakerFromOptions(MPI_Comm comm, PetscReal depth, PetscReal g, Wavemaker *wm);
 /* Stroke at the mean water level. */
-void           WavemakerStroke(const Wavemaker *wm, PetscReal t, PetscReal *X, PetscReal *V);
+void WavemakerStroke(const Wavemaker *wm, PetscReal t, PetscReal *X, PetscReal *V);
 /* Rigid motion of the paddle (pivot at the hinge for a flap). */
-void           WavemakerMotion(const Wavemaker *wm, PetscReal t, RigidMotion *m);
+void WavemakerMotion(const Wavemaker *wm, PetscReal t, RigidMotion *m);
 /* Horizontal position of the paddle face at height y (for the leak count). */
-PetscReal      WavemakerFace(const Wavemaker *wm, PetscReal t, PetscReal y);
+PetscReal WavemakerFace(const Wavemaker *wm, PetscReal t, PetscReal y);
 
 /* Rows of boundary particles inside a polygon along each of its wet edges, at (r + 1/2) dx from the edge
    (r < rows), about dx apart along it; points closer than dx/2 to one already laid are skipped (corners, thin
    solids). surface(x): free-surface height for the hydrostatic density (src/scenes/solid.c). */
-PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscInt body, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink);
+PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscInt body,
+                               PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink);
 /* Fluid beyond the first row (half a spacing in) of any of the n solids has gone through it. */
-PetscBool      SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal x, PetscReal y);
+PetscBool SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal x, PetscReal y);
 /* Reads the obstacles: -obstacle_rect x0,y0,x1,y1[,...] and -obstacle_poly1 .. -obstacle_poly8 x,y,x,y,...; every
    vertex must lie in the tank, box = x0, x1, y0, y1 (m). */
-PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], PetscInt *n, SPHPolygon *polys, PetscInt maxn);
+PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], PetscInt *n, SPHPolygon *polys,
+                                         PetscInt maxn);
 #endif

@@ -34,10 +34,10 @@ static inline int sph_guard_point(const SPHGuard *g, PetscReal x[2], PetscReal v
     PetscReal dmin = 0, nrm[2] = {0, 0};
     PetscInt  hit = -1;
     for (PetscInt k = 0; k < g->n; k++) {
-      const SceneSolid *S = &g->solid[k];
+      const SceneSolid *S  = &g->solid[k];
       PetscReal         xl = x[0], yl = x[1], nl[2], d;
       if (S->body >= 0) { /* into the coordinates it was laid in */
-        const RigidMotion *m = &g->m[S->body];
+        const RigidMotion *m  = &g->m[S->body];
         const PetscReal    rx = x[0] - m->disp[0] - m->pivot[0], ry = x[1] - m->disp[1] - m->pivot[1];
         xl = m->pivot[0] + g->c[S->body] * rx + g->s[S->body] * ry;
         yl = m->pivot[1] - g->s[S->body] * rx + g->c[S->body] * ry;
@@ -62,7 +62,7 @@ static inline int sph_guard_point(const SPHGuard *g, PetscReal x[2], PetscReal v
     {
       PetscReal vw[2] = {0, 0}, vn;
       if (g->solid[hit].body >= 0) {
-        const RigidMotion *m = &g->m[g->solid[hit].body];
+        const RigidMotion *m  = &g->m[g->solid[hit].body];
         const PetscReal    rx = x[0] - m->disp[0] - m->pivot[0], ry = x[1] - m->disp[1] - m->pivot[1];
         vw[0] = m->vel[0] - m->omega * ry;
         vw[1] = m->vel[1] + m->omega * rx;

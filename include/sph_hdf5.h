@@ -5,8 +5,8 @@
 #include <petscsys.h>
 
 /* PETSc 3.18 has no public PetscCallHDF5; HDF5 signals failure with any negative herr_t/hid_t. */
-#define H5CHK(e) \
-  do { \
+#define H5CHK(e)                                                                      \
+  do {                                                                                \
     if ((e) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #e); \
   } while (0)
 #endif

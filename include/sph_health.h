@@ -27,11 +27,14 @@ typedef struct {
    this position; over_top: the particle began the step above the walls' top row, so in an open tank a "leak", or
    a way out of the cell grid beside a wall, is a splash that came down outside over a wall (one that slid off a
    wall's top), not through it. The most severe cause comes first. */
-static inline SPHHealth sph_health(const SPHHealthLimits *lim, const double x[2], const double v[2], double rho, int fluid, int leaked, int over_top)
+static inline SPHHealth sph_health(const SPHHealthLimits *lim, const double x[2], const double v[2], double rho,
+                                   int fluid, int leaked, int over_top)
 {
-  if (!isfinite(rho) || (fluid && !(isfinite(x[0]) && isfinite(x[1]) && isfinite(v[0]) && isfinite(v[1])))) return SPH_FAULT_NONFINITE;
+  if (!isfinite(rho) || (fluid && !(isfinite(x[0]) && isfinite(x[1]) && isfinite(v[0]) && isfinite(v[1]))))
+    return SPH_FAULT_NONFINITE;
   if (!fluid) return SPH_HEALTHY;
-  if (x[0] < lim->lo[0] || x[0] > lim->hi[0] || x[1] < lim->lo[1] || x[1] > lim->hi[1]) return lim->open_top && (x[1] > lim->wall_top || over_top) ? SPH_LEFT_TOP : SPH_FAULT_OUTSIDE;
+  if (x[0] < lim->lo[0] || x[0] > lim->hi[0] || x[1] < lim->lo[1] || x[1] > lim->hi[1])
+    return lim->open_top && (x[1] > lim->wall_top || over_top) ? SPH_LEFT_TOP : SPH_FAULT_OUTSIDE;
   if (leaked) return lim->open_top && over_top ? SPH_LEFT_TOP : SPH_FAULT_LEAK;
   if (fabs(rho / lim->rho0 - 1.0) > lim->max_density_dev) return SPH_FAULT_DENSITY;
   return SPH_HEALTHY;

@@ -12,9 +12,9 @@
 
 /* What the sums read of one particle. */
 typedef struct {
-  PetscReal vx, vy, rho, p, m;
-  PetscInt64 kind; /* 64 bits: the vector loop compares it in a lane (sph_iact4.h) */
-  PetscReal pr, V; /* p / rho^2 and m / rho, per particle rather than per pair: sph_part_derive */
+  PetscReal  vx, vy, rho, p, m;
+  PetscInt64 kind;  /* 64 bits: the vector loop compares it in a lane (sph_iact4.h) */
+  PetscReal  pr, V; /* p / rho^2 and m / rho, per particle rather than per pair: sph_part_derive */
 } SPHPart;
 
 /* The values a pair reads that depend on one particle only, computed once per evaluation (the same expressions as
@@ -48,10 +48,14 @@ typedef struct {
    1 Molteni-Colagrossi, 2 with Fourtakas' hydrostatic correction. Li, Lj: correction matrices (Lxx, Lxy, Lyy),
    read only with kgc. Boundary-boundary pairs contribute nothing (rigid walls). pi and pj carry sph_part_derive's
    values. */
-static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactConsts *c, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, PetscReal r2, SPHRate *ri, SPHRate *rj, const int visc, const int diff, const int kgc)
+static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactConsts *c, const SPHPart *pi,
+                                                                 const SPHPart *pj, const PetscReal *Li,
+                                                                 const PetscReal *Lj, PetscReal dx, PetscReal dy,
+                                                                 PetscReal r2, SPHRate *ri, SPHRate *rj, const int visc,
+                                                                 const int diff, const int kgc)
 {
   if (pi->kind != SPH_KIND_FLUID && pj->kind != SPH_KIND_FLUID) return;
-  const PetscReal F = sph_kernel_f_r2(r2, c->kf);
+  const PetscReal F  = sph_kernel_f_r2(r2, c->kf);
   const PetscReal gx = F * dx, gy = F * dy; /* grad_i W_ij */
   PetscReal       Gx = gx, Gy = gy;         /* the gradient in the momentum equation: corrected by (L_i + L_j)/2 */
   if (kgc) {
@@ -62,7 +66,7 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   const PetscReal vg = vx * gx + vy * gy, vr = vx * dx + vy * dy;
   const PetscReal rhoi = pi->rho, rhoj = pj->rho, mi = pi->m, mj = pj->m;
   const PetscReal muij = c->h * vr / (r2 + c->eta2);
-  PetscReal       P = pi->pr + pj->pr;
+  PetscReal       P    = pi->pr + pj->pr;
 
   const int b = pi->kind != SPH_KIND_FLUID || pj->kind != SPH_KIND_FLUID;
   if (visc & 1) { /* computed for every pair and kept for approaching ones: a select rather than a 50/50 branch */
@@ -72,7 +76,8 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
   ri->drho += mj * vg;
   rj->drho += mi * vg;
   if (diff && pi->kind == SPH_KIND_FLUID && pj->kind == SPH_KIND_FLUID) {
-    const PetscReal dh = diff == 2 ? (c->hydro[0] * dx + c->hydro[1] * dy) * (c->hk[0] + c->hk[1] * (rhoi + rhoj)) : 0.0; /* rho^H_j - rho^H_i */
+    const PetscReal dh = diff == 2 ? (c->hydro[0] * dx + c->hydro[1] * dy) * (c->hk[0] + c->hk[1] * (rhoi + rhoj))
+                                   : 0.0; /* rho^H_j - rho^H_i */
     ri->drho += sph_diffusion_rate_v(c->dcoef, rhoi, rhoj, pj->V, dh, F, r2, c->eta2);
     rj->drho += sph_diffusion_rate_v(c->dcoef, rhoj, rhoi, pi->V, -dh, F, r2, c->eta2);
   }
@@ -97,7 +102,10 @@ static inline __attribute__((always_inline)) void sph_iact_rates(const SPHIactCo
 /* One fluid-boundary pair of the wall extrapolation (Adami, Hu & Adams 2012, eq. 27): adds to the boundary
    particle's sums num = sum_f W_bf (p_f + rho_f f.(r_b - r_f)) and den = sum_f W_bf; dx = x_b - x_f, f the body
    force per unit mass less the wall's own acceleration (g - a_w in their notation). */
-static inline __attribute__((always_inline)) void sph_iact_wall(int kernel, PetscReal h, const PetscReal f[2], PetscReal pf, PetscReal rhof, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal *num, PetscReal *den)
+static inline __attribute__((always_inline)) void sph_iact_wall(int kernel, PetscReal h, const PetscReal f[2],
+                                                                PetscReal pf, PetscReal rhof, PetscReal dx,
+                                                                PetscReal dy, PetscReal r2, PetscReal *num,
+                                                                PetscReal *den)
 {
   const PetscReal W = sph_kern_w(kernel, PetscSqrtReal(r2), h);
   *num += W * (pf + rhof * (f[0] * dx + f[1] * dy));
@@ -110,14 +118,21 @@ static inline PetscReal sph_wall_pressure(PetscReal num, PetscReal den) { return
 
 /* One pair of the correction sums M_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij (Mxx, Mxy, Myy) and the kernel sum
    G_i = sum_j V_j W_ij, V = m/rho. Pairs of two boundary particles are skipped: boundaries keep L = I. */
-static inline __attribute__((always_inline)) void sph_iact_correction(int kernel, PetscReal h, const SPHPart *pi, const SPHPart *pj, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal *Mi, PetscReal *Mj, PetscReal *Gi, PetscReal *Gj)
+static inline __attribute__((always_inline)) void sph_iact_correction(int kernel, PetscReal h, const SPHPart *pi,
+                                                                      const SPHPart *pj, PetscReal dx, PetscReal dy,
+                                                                      PetscReal r2, PetscReal *Mi, PetscReal *Mj,
+                                                                      PetscReal *Gi, PetscReal *Gj)
 {
   if (pi->kind != SPH_KIND_FLUID && pj->kind != SPH_KIND_FLUID) return;
   const PetscReal r = PetscSqrtReal(r2), F = sph_kern_f(kernel, r, h), W = sph_kern_w(kernel, r, h);
   const PetscReal Vi = pi->m / pi->rho, Vj = pj->m / pj->rho;
   const PetscReal axx = -F * dx * dx, axy = -F * dx * dy, ayy = -F * dy * dy; /* (r_j - r_i) (x) grad_i W_ij */
-  Mi[0] += Vj * axx; Mi[1] += Vj * axy; Mi[2] += Vj * ayy;
-  Mj[0] += Vi * axx; Mj[1] += Vi * axy; Mj[2] += Vi * ayy;
+  Mi[0] += Vj * axx;
+  Mi[1] += Vj * axy;
+  Mi[2] += Vj * ayy;
+  Mj[0] += Vi * axx;
+  Mj[1] += Vi * axy;
+  Mj[2] += Vi * ayy;
   *Gi += Vj * W;
   *Gj += Vi * W;
 }
@@ -128,8 +143,8 @@ static inline __attribute__((always_inline)) void sph_iact_correction(int kernel
 static inline void sph_correction_finish(PetscReal *M, PetscReal G, const SPHPart *pi, int kernel, PetscReal h)
 {
   const PetscReal gam = G + pi->m / pi->rho * sph_kern_w(kernel, 0.0, h), det = M[0] * M[2] - M[1] * M[1];
-  PetscReal       w   = pi->kind == SPH_KIND_FLUID && det > 0 ? (gam - 0.7) / 0.25 : 0.0;
-  w = w < 0 ? 0 : (w > 1 ? 1 : w);
+  PetscReal       w = pi->kind == SPH_KIND_FLUID && det > 0 ? (gam - 0.7) / 0.25 : 0.0;
+  w                 = w < 0 ? 0 : (w > 1 ? 1 : w);
   {
     const PetscReal ixx = w > 0 ? M[2] / det : 1, ixy = w > 0 ? -M[1] / det : 0, iyy = w > 0 ? M[0] / det : 1;
     M[0] = (1 - w) + w * ixx;

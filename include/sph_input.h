@@ -12,9 +12,9 @@ PetscErrorCode InputErrorsInstall(void);
    the ranks meet in a barrier on a communicator of its own; if they do not all arrive within `seconds` (the error
    was raised on some ranks while the others wait in a collective or step on), MPI_Abort ends every rank with the
    status. Returns status when all arrived, so the run can finalise as usual. */
-int            InputErrorExit(int status, double seconds);
+int InputErrorExit(int status, double seconds);
 /* Whether an input error was raised (main then exits with status 1). */
-PetscBool      InputErrorRaised(void);
+PetscBool InputErrorRaised(void);
 /* Every option in the database that nothing read and that is sphwave's (one of its prefixes, or within two edits
    of one of its names) is an error naming the closest name (collective; call once every option has been read).
    With -options_left the same list is a warning instead, and PETSc reports at exit as usual. */
@@ -25,8 +25,9 @@ PetscErrorCode InputWarnResolution(MPI_Comm comm, PetscReal H, PetscReal dx, Pet
 /* Warning (rank 0) for a wall whose rows hold under 95 % of the kernel weight a fluid particle next to it should
    see there (sph_kernel_wall_share): 1 row at h >= 1.5 dx; with pressure walls (-sph_wall adami), also for rows
    that do not fill the support of a particle on the wall's surface, ceil(2 hcoef) (3 rows at h = 1.3 dx). */
-PetscErrorCode InputWarnWallRows(MPI_Comm comm, PetscInt rows, PetscReal hcoef, PetscBool pressure_walls, PetscInt kernel);
+PetscErrorCode InputWarnWallRows(MPI_Comm comm, PetscInt rows, PetscReal hcoef, PetscBool pressure_walls,
+                                 PetscInt kernel);
 /* The closest of n names to s by edit distance (for the suggestions; pure, for the tests); NULL if none is
    within max edits. */
-const char    *InputClosestName(const char *s, const char *const *names, PetscInt n, PetscInt max);
+const char *InputClosestName(const char *s, const char *const *names, PetscInt n, PetscInt max);
 #endif

@@ -18,7 +18,10 @@ static inline double sph_kernel_w(double r, double h)
 {
   const double q = r / h, s = sph_kernel_sigma(h);
   if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-  if (q < 2.0) { const double t = 2.0 - q; return 0.25 * s * t * t * t; }
+  if (q < 2.0) {
+    const double t = 2.0 - q;
+    return 0.25 * s * t * t * t;
+  }
   return 0.0;
 }
 
@@ -27,7 +30,10 @@ static inline double sph_kernel_dwdr(double r, double h)
 {
   const double q = r / h, s = sph_kernel_sigma(h);
   if (q < 1.0) return s / h * (-3.0 * q + 2.25 * q * q);
-  if (q < 2.0) { const double t = 2.0 - q; return -0.75 * s / h * t * t; }
+  if (q < 2.0) {
+    const double t = 2.0 - q;
+    return -0.75 * s / h * t * t;
+  }
   return 0.0;
 }
 
@@ -37,7 +43,10 @@ static inline double sph_kernel_f(double r, double h)
 {
   const double q = r / h, s = sph_kernel_sigma(h);
   if (q < 1.0) return s / (h * h) * (-3.0 + 2.25 * q);
-  if (q < 2.0) { const double t = 2.0 - q; return -0.75 * s / h * t * t / r; }
+  if (q < 2.0) {
+    const double t = 2.0 - q;
+    return -0.75 * s / h * t * t / r;
+  }
   return 0.0;
 }
 /* The Wendland C2 kernel: W(r, h) and F(r) = (1/r) dW/dr = -5 sigma/h^2 (1 - q/2)^3, finite at r = 0 without a
@@ -54,8 +63,14 @@ static inline double sph_wendland_f(double r, double h)
 }
 
 /* W and F of the kernel chosen by type (SPH_KERNEL_*). */
-static inline double sph_kern_w(int type, double r, double h) { return type == SPH_KERNEL_WENDLAND ? sph_wendland_w(r, h) : sph_kernel_w(r, h); }
-static inline double sph_kern_f(int type, double r, double h) { return type == SPH_KERNEL_WENDLAND ? sph_wendland_f(r, h) : sph_kernel_f(r, h); }
+static inline double sph_kern_w(int type, double r, double h)
+{
+  return type == SPH_KERNEL_WENDLAND ? sph_wendland_w(r, h) : sph_kernel_w(r, h);
+}
+static inline double sph_kern_f(int type, double r, double h)
+{
+  return type == SPH_KERNEL_WENDLAND ? sph_wendland_f(r, h) : sph_kernel_f(r, h);
+}
 
 /* F from r^2 as the pair sums use it, constants computed once (sph_kernel_f_consts): kf = {sigma / h^2,
    -0.75 sigma / h, 1 / h, h^2, type, -5 sigma_W / h^2}. The branch tests r^2 rather than q, so it is decided without
@@ -64,19 +79,19 @@ static inline double sph_kern_f(int type, double r, double h) { return type == S
 static inline void sph_kernel_f_consts(int type, double h, double kf[6])
 {
   const double s = sph_kernel_sigma(h);
-  kf[0] = s / (h * h);
-  kf[1] = -0.75 * s / h;
-  kf[2] = 1.0 / h;
-  kf[3] = h * h;
-  kf[4] = (double)type;
-  kf[5] = -5.0 * sph_wendland_sigma(h) / (h * h);
+  kf[0]          = s / (h * h);
+  kf[1]          = -0.75 * s / h;
+  kf[2]          = 1.0 / h;
+  kf[3]          = h * h;
+  kf[4]          = (double)type;
+  kf[5]          = -5.0 * sph_wendland_sigma(h) / (h * h);
 }
 
 /* c ? a : b without a branch (the compiler turns a plain ?: of two computed values back into one): for choices
    the branch predictor cannot learn, such as which piece of the kernel a pair falls in. */
 static inline double sph_select(int c, double a, double b)
 {
-  uint64_t ua, ub;
+  uint64_t       ua, ub;
   const uint64_t m = (uint64_t)0 - (uint64_t)(c != 0);
   double         r;
   memcpy(&ua, &a, sizeof ua);
@@ -99,31 +114,35 @@ static inline double sph_kernel_f_r2(double r2, const double kf[6])
   }
 }
 #if defined(__AVX2__)
-  #include <immintrin.h>
+#  include <immintrin.h>
 /* The vector loop's helpers (sph_iact4.h): a where m is set, else b; a b + c and c - a b, fused where the machine
    has FMA. */
-static inline __attribute__((always_inline)) __m256d sph4_sel(__m256d m, __m256d a, __m256d b) { return _mm256_blendv_pd(b, a, m); }
+static inline __attribute__((always_inline)) __m256d sph4_sel(__m256d m, __m256d a, __m256d b)
+{
+  return _mm256_blendv_pd(b, a, m);
+}
 static inline __attribute__((always_inline)) __m256d sph4_fma(__m256d a, __m256d b, __m256d c)
 {
-  #if defined(__FMA__)
+#  if defined(__FMA__)
   return _mm256_fmadd_pd(a, b, c);
-  #else
+#  else
   return _mm256_add_pd(_mm256_mul_pd(a, b), c);
-  #endif
+#  endif
 }
 static inline __attribute__((always_inline)) __m256d sph4_fnma(__m256d a, __m256d b, __m256d c)
 {
-  #if defined(__FMA__)
+#  if defined(__FMA__)
   return _mm256_fnmadd_pd(a, b, c);
-  #else
+#  else
   return _mm256_sub_pd(c, _mm256_mul_pd(a, b));
-  #endif
+#  endif
 }
 
 /* sph_kernel_f_r2 four lanes at a time, for the vector loop: q = r/h, ir = 1/r (used only where the spline's outer
    piece is taken), inner = the lanes with r^2 < h^2; 0 beyond the support. The pieces and constants are those of
    sph_kernel_f_r2, so a change of the kernel is made here and there, side by side. */
-static inline __attribute__((always_inline)) __m256d sph_kernel_f4(const double kf[6], __m256d q, __m256d ir, __m256d inner)
+static inline __attribute__((always_inline)) __m256d sph_kernel_f4(const double kf[6], __m256d q, __m256d ir,
+                                                                   __m256d inner)
 {
   const __m256d two = _mm256_set1_pd(2.0), supp = _mm256_cmp_pd(q, two, _CMP_LT_OQ);
   if (kf[4] != 0.0) { /* Wendland: kf[5] (1 - q/2)^3 */
@@ -148,7 +167,8 @@ static inline double sph_kernel_wall_share(int type, double hcoef, int rows)
   double in = 0, all = 0;
   for (int j = 1; j <= (int)ceil(2 * hcoef); j++) {
     double row = 0;
-    for (int i = -(int)ceil(2 * hcoef); i <= (int)ceil(2 * hcoef); i++) row += sph_kern_w(type, sqrt((double)(i * i + j * j)), hcoef);
+    for (int i = -(int)ceil(2 * hcoef); i <= (int)ceil(2 * hcoef); i++)
+      row += sph_kern_w(type, sqrt((double)(i * i + j * j)), hcoef);
     all += row;
     if (j <= rows) in += row;
   }

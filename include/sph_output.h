@@ -11,9 +11,9 @@ typedef struct {
   PetscMPIInt    rank;
   SnapshotWriter snap;
   PetscInt       nsnap;
-  PetscReal     *pbuf;    /* pressure for the snapshot, grown as needed */
+  PetscReal     *pbuf; /* pressure for the snapshot, grown as needed */
   PetscInt       pcap;
-  FILE          *diag;    /* rank 0 only */
+  FILE          *diag;      /* rank 0 only */
   PetscBool      continued; /* a restart found the run's diagnostics.csv in -output_dir (else its files start there) */
 } Output;
 
@@ -22,23 +22,23 @@ typedef struct {
   const char    *scene;
   PetscMPIInt    ranks;
   PetscInt       nfluid, nbound, steps, migrations, rebalances;
-  PetscInt       restarts;  /* times the run was continued from a checkpoint */
-  PetscInt       guarded;   /* times the no-penetration guard put a fluid particle back out of a solid */
-  const char    *stopped;   /* why the run stopped before tfinal to be continued (a signal), or NULL */
+  PetscInt       restarts; /* times the run was continued from a checkpoint */
+  PetscInt       guarded;  /* times the no-penetration guard put a fluid particle back out of a solid */
+  const char    *stopped;  /* why the run stopped before tfinal to be continued (a signal), or NULL */
   PetscReal      t;
   PetscLogDouble wall;
   PetscInt       cells[2], rank_grid[2];
   const char    *failure; /* why the run stopped early, or NULL */
   /* work at the last step: pairs tested and within 2h over all ranks, and max/mean over the ranks of the pairs
      within 2h and of the owned particles (the load imbalance) */
-  PetscInt64     candidates, within;
-  PetscReal      imbalance_pairs, imbalance_particles;
-  PetscReal      imbalance_work_run; /* the largest rank's work over the mean, summed over the steps (ParticleWorks) */
-  PetscInt64     ghosts, ghosts_max;  /* ghost copies received, all ranks and the largest rank */
-  PetscInt       ghost_record;        /* bytes per ghost in the messages that find the ghosts (HaloExchange) */
-  PetscInt       ghost_refresh;       /* bytes per ghost in a refresh of the same ghosts (HaloRefresh) */
-  PetscInt       list_reuses;         /* evaluations that reused the last pair list, ghosts and slots */
-  const char    *pair_sums;           /* which loop evaluates the sums of eq. 4 (SPHRatesLoop) */
+  PetscInt64  candidates, within;
+  PetscReal   imbalance_pairs, imbalance_particles;
+  PetscReal   imbalance_work_run; /* the largest rank's work over the mean, summed over the steps (ParticleWorks) */
+  PetscInt64  ghosts, ghosts_max; /* ghost copies received, all ranks and the largest rank */
+  PetscInt    ghost_record;       /* bytes per ghost in the messages that find the ghosts (HaloExchange) */
+  PetscInt    ghost_refresh;      /* bytes per ghost in a refresh of the same ghosts (HaloRefresh) */
+  PetscInt    list_reuses;        /* evaluations that reused the last pair list, ghosts and slots */
+  const char *pair_sums;          /* which loop evaluates the sums of eq. 4 (SPHRatesLoop) */
 } RunSummary;
 
 /* Creates -output_dir and starts diagnostics.csv (collective). */
@@ -54,7 +54,8 @@ PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParam
 /* One diagnostics.csv row (collective): time, dt, steps, fluid particles, energies, max |v|, max |rho/rho0 - 1|,
    fluid particles outside the tank (leaked through a wall), those removed so far after leaving an open tank
    over its walls, and the times the no-penetration guard put one back out of a solid (guarded: this rank's). */
-PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *scene, PetscReal t, PetscReal dt, PetscInt step, PetscInt removed, PetscInt guarded);
+PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *scene,
+                                 PetscReal t, PetscReal dt, PetscInt step, PetscInt removed, PetscInt guarded);
 /* summary.json (rank 0): the run, every parameter, and the options used. */
 PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunSummary *s);
 #endif

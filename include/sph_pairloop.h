@@ -9,7 +9,8 @@
 
 typedef void (*SPHPairFn)(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2);
 
-static inline __attribute__((always_inline)) void CellListForEachPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)
+static inline __attribute__((always_inline)) void CellListForEachPair(const CellList *cl, PetscReal rc2, void *ctx,
+                                                                      SPHPairFn fn)
 {
   /* half stencil: the cell itself, then east, north-west, north, north-east */
   static const int off[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
@@ -30,7 +31,7 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
           const PetscReal xi = x[i], yi = y[i];
           const int       oi = src[i] < nowned;
           /* a boundary particle i (after the cell's fluid) meets only the fluid of d */
-          const PetscInt  jend = i < fend[c] ? start[d + 1] : fend[d];
+          const PetscInt jend = i < fend[c] ? start[d + 1] : fend[d];
           for (PetscInt j = (o == 0 ? i + 1 : start[d]); j < jend; j++) {
             if (!oi && src[j] >= nowned) continue;
             const PetscReal dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
@@ -43,7 +44,8 @@ static inline __attribute__((always_inline)) void CellListForEachPair(const Cell
 }
 
 /* The same pairs from the pair list (CellListBuildPairs), those closer than sqrt(rc2) now. */
-static inline __attribute__((always_inline)) void CellListForEachListedPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)
+static inline __attribute__((always_inline)) void CellListForEachListedPair(const CellList *cl, PetscReal rc2,
+                                                                            void *ctx, SPHPairFn fn)
 {
   const PetscReal *x = cl->x, *y = cl->y;
   const PetscInt  *pstart = cl->pstart, *pj = cl->pj, n = cl->n;
@@ -60,7 +62,8 @@ static inline __attribute__((always_inline)) void CellListForEachListedPair(cons
 
 /* Every (owned boundary particle i, fluid particle j) pair closer than sqrt(rc2), from i's side only (full stencil):
    for sums that only the boundary particles need. */
-static inline __attribute__((always_inline)) void CellListForEachBoundaryFluidPair(const CellList *cl, PetscReal rc2, void *ctx, SPHPairFn fn)
+static inline __attribute__((always_inline)) void CellListForEachBoundaryFluidPair(const CellList *cl, PetscReal rc2,
+                                                                                   void *ctx, SPHPairFn fn)
 {
   const PetscInt   gx = cl->gx, gy = cl->gy;
   const PetscReal *x = cl->x, *y = cl->y;
@@ -100,7 +103,9 @@ typedef struct {
    neighbour j closer than sqrt(rc2) from i's side only (full stencil; a boundary i meets only fluid), in ascending
    global id, so that i's sums are added in the same order whichever rank owns i and whatever the local order.
    gid: per slot; buf: room for CellListStencilMax(cl) neighbours. */
-static inline __attribute__((always_inline)) void CellListForEachNeighbourInOrder(const CellList *cl, const PetscInt64 *gid, SPHNeighbour *buf, PetscReal rc2, int boundary_only, void *ctx, SPHPairFn fn)
+static inline __attribute__((always_inline)) void
+CellListForEachNeighbourInOrder(const CellList *cl, const PetscInt64 *gid, SPHNeighbour *buf, PetscReal rc2,
+                                int boundary_only, void *ctx, SPHPairFn fn)
 {
   const PetscInt   gx = cl->gx, gy = cl->gy;
   const PetscReal *x = cl->x, *y = cl->y;
@@ -114,7 +119,7 @@ static inline __attribute__((always_inline)) void CellListForEachNeighbourInOrde
         if (src[i] >= nowned) continue;
         const PetscReal xi = x[i], yi = y[i];
         const int       fluid = i < fend[c];
-        PetscInt        n = 0;
+        PetscInt        n     = 0;
         for (PetscInt dj = cj - 1; dj <= cj + 1; dj++) {
           if (dj < 0 || dj >= gy) continue;
           for (PetscInt di = ci - 1; di <= ci + 1; di++) {

@@ -21,33 +21,33 @@ typedef struct {
   PetscBool simd;       /* listed pair sums four pairs at a time where the machine has AVX2 */
   PetscReal skin;       /* extra cell width as a fraction of 2h: particles may drift skin*h before a migration */
   /* fluid */
-  PetscReal rho0;       /* reference density, kg/m^3 */
-  PetscReal gamma;      /* Tait exponent */
-  PetscReal bcoef;      /* B = bcoef rho0 g H / gamma */
-  PetscReal g;          /* gravity magnitude, m/s^2 */
-  PetscReal H;          /* representative depth of the scene, m (derived) */
-  PetscReal B, c0;      /* derived once the scene gives H */
-  PetscReal alpha, beta;/* Monaghan artificial viscosity; both zero: the term is not computed */
-  PetscReal nu;         /* kinematic viscosity of the laminar term (Lo & Shao 2002), m^2/s; 0: not computed */
-  PetscReal visc_boundary; /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
-  PetscReal delta;      /* density diffusion (Molteni & Colagrossi); 0: off, the seed's scheme */
+  PetscReal rho0;              /* reference density, kg/m^3 */
+  PetscReal gamma;             /* Tait exponent */
+  PetscReal bcoef;             /* B = bcoef rho0 g H / gamma */
+  PetscReal g;                 /* gravity magnitude, m/s^2 */
+  PetscReal H;                 /* representative depth of the scene, m (derived) */
+  PetscReal B, c0;             /* derived once the scene gives H */
+  PetscReal alpha, beta;       /* Monaghan artificial viscosity; both zero: the term is not computed */
+  PetscReal nu;                /* kinematic viscosity of the laminar term (Lo & Shao 2002), m^2/s; 0: not computed */
+  PetscReal visc_boundary;     /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
+  PetscReal delta;             /* density diffusion (Molteni & Colagrossi); 0: off, the seed's scheme */
   PetscBool delta_hydrostatic; /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */
-  PetscBool reproducible; /* each sum one-sided in global-id order: bitwise the same at any rank count */
-  PetscBool kgc;        /* kernel gradient correction in the momentum equation (Bonet & Lok); off: the seed */
-  PetscReal shift;      /* particle shifting coefficient A (sph_shift.h); 0: off, the seed's scheme */
-  PetscReal shift_fs;   /* its free-surface threshold on the smallest eigenvalue of M */
-  PetscBool shift_carry; /* a shifted particle takes the velocity and density of where it goes, to first order */
+  PetscBool reproducible;      /* each sum one-sided in global-id order: bitwise the same at any rank count */
+  PetscBool kgc;               /* kernel gradient correction in the momentum equation (Bonet & Lok); off: the seed */
+  PetscReal shift;             /* particle shifting coefficient A (sph_shift.h); 0: off, the seed's scheme */
+  PetscReal shift_fs;          /* its free-surface threshold on the smallest eigenvalue of M */
+  PetscBool shift_carry;       /* a shifted particle takes the velocity and density of where it goes, to first order */
   /* boundaries */
-  PetscInt  wall_rows;  /* rows of fixed boundary particles */
+  PetscInt  wall_rows;      /* rows of fixed boundary particles */
   PetscBool boundary_clamp; /* boundary density never below rho0 (DualSPHysics; off: the seed's scheme) */
-  PetscInt  wall;       /* SPH_WALL_*: how boundary particles get their pressure */
-  PetscBool wall_guard; /* the no-penetration guard: fluid that ended a step inside a solid is put back on it */
+  PetscInt  wall;           /* SPH_WALL_*: how boundary particles get their pressure */
+  PetscBool wall_guard;     /* the no-penetration guard: fluid that ended a step inside a solid is put back on it */
   /* time and the checks every step makes */
   PetscReal max_density_dev; /* a fluid particle with |rho/rho0 - 1| beyond this stops the run */
   PetscReal rebalance;       /* new cuts once max/mean of the ranks' work passes this; 0 never */
   PetscReal cfl;
-  PetscReal tfinal;     /* s */
-  PetscInt  max_steps;  /* stop after this many steps (-1: no limit) */
+  PetscReal tfinal;    /* s */
+  PetscInt  max_steps; /* stop after this many steps (-1: no limit) */
   /* output */
   char      output_dir[PETSC_MAX_PATH_LEN];
   PetscReal output_interval; /* simulated s between snapshots; 0: none */
@@ -60,10 +60,10 @@ typedef struct {
    so a new parameter is one member and one entry. */
 typedef enum { SPH_PARAM_REAL, SPH_PARAM_INT, SPH_PARAM_BOOL, SPH_PARAM_STRING, SPH_PARAM_ENUM } SPHParamType;
 typedef struct {
-  const char  *option, *key;
-  SPHParamType type;
-  size_t       offset, size;
-  const char  *help;
+  const char        *option, *key;
+  SPHParamType       type;
+  size_t             offset, size;
+  const char        *help;
   const char *const *names; /* SPH_PARAM_ENUM: the values' names, NULL-terminated (a PetscInt member) */
 } SPHParamEntry;
 extern const SPHParamEntry SPHParamTable[];

@@ -13,14 +13,14 @@
 typedef struct {
   MPI_Comm    comm;
   PetscMPIInt rank;
-  PetscReal  interval, next;
-  PetscInt   ngauge, nprobe;
-  PetscReal  gx[SPH_MAX_GAUGES], pxy[2 * SPH_MAX_GAUGES];
-  PetscInt   ny;         /* gauge samples per vertical, dy apart from y0 */
-  PetscReal  y0, dy;
-  PetscReal *phi, *phig; /* fluid fraction along each gauge's vertical: local and summed */
-  PetscReal  runup_max;
-  FILE      *fg, *ft, *fp, *ff, *fr, *fw; /* rank 0 only */
+  PetscReal   interval, next;
+  PetscInt    ngauge, nprobe;
+  PetscReal   gx[SPH_MAX_GAUGES], pxy[2 * SPH_MAX_GAUGES];
+  PetscInt    ny; /* gauge samples per vertical, dy apart from y0 */
+  PetscReal   y0, dy;
+  PetscReal  *phi, *phig; /* fluid fraction along each gauge's vertical: local and summed */
+  PetscReal   runup_max;
+  FILE       *fg, *ft, *fp, *ff, *fr, *fw; /* rank 0 only */
 } Probes;
 
 /* Reads and checks -measure_interval, -gauge_x, -probe_xy (no files). */
@@ -31,5 +31,6 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
 PetscErrorCode ProbesDestroy(Probes *pr);
 /* Samples every instrument at time t (collective); f: the body force per unit mass, F: the force on each body of
    the scene. The run calls it when the sampling time is due. */
-PetscErrorCode ProbesSample(Probes *pr, const ParticleView *P, const SPHParams *par, Scene *scene, PetscReal t, const PetscReal f[2], const PetscReal F[][2]);
+PetscErrorCode ProbesSample(Probes *pr, const ParticleView *P, const SPHParams *par, Scene *scene, PetscReal t,
+                            const PetscReal f[2], const PetscReal F[][2]);
 #endif

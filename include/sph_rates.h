@@ -11,7 +11,7 @@
 /* Per cell-list slot: what the sums read and what they accumulate. */
 typedef struct {
   PetscInt   cap, Lcap;
-  void      *mem;  /* part and rate in one allocation, part on a 64-byte boundary */
+  void      *mem; /* part and rate in one allocation, part on a 64-byte boundary */
   SPHPart   *part;
   SPHRate   *rate;
   PetscReal *L; /* kernel gradient correction, Lxx Lxy Lyy per slot, then the kernel sums (only with -sph_kgc) */
@@ -33,20 +33,22 @@ PetscErrorCode SPHSlotsDestroy(SPHSlots *S);
 PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
 /* The same particles in the same slots (the pair list serves: CellListRefresh): only their velocity and density,
    since mass, kind and id stay. */
-void           SPHSlotsRefresh(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
+void SPHSlotsRefresh(SPHSlots *S, const CellList *cl, const ParticleView *own, const ParticleView *ghost);
 /* Wall extrapolation (-sph_wall adami): the density of every owned boundary slot from the pressure of the fluid
    around it (sph_iact_wall: over the wall pairs' list where CellListBuildWallPairs made one, else over the cells
    with its sums held in the slots' rates, which SPHComputeRates zeroes after), into S->wall at each owned boundary
    slot (its other entries are not read); after the ghosts' values come from their owners (HaloUpdateSlots, 1
    value), SPHWallApply sets them in every boundary slot. The body force of the extrapolation is f, or where fw is
    given fw[2 q] for the owned particle q: f less a moving wall's own acceleration (the turning frame's terms). */
-PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2], const PetscReal *fw);
+PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2],
+                                     const PetscReal *fw);
 void           SPHWallApply(SPHSlots *S, const CellList *cl);
 /* Kernel gradient correction L of the owned slots (-sph_kgc); ghosts' L must come from their owners
    (HaloUpdateSlots) before SPHComputeRates. */
 PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par);
-/* The particle-shifting sums (sph_iact_shift) of every owned fluid slot into S->shift, SPH_SHIFT_SUMS per slot, from the slots'
-   positions and densities as the last evaluation left them (its ghosts included): no halo exchange of its own. */
+/* The particle-shifting sums (sph_iact_shift) of every owned fluid slot into S->shift, SPH_SHIFT_SUMS per slot, from
+   the slots' positions and densities as the last evaluation left them (its ghosts included): no halo exchange of its
+   own. */
 PetscErrorCode SPHComputeShift(SPHSlots *S, const CellList *cl, const SPHParams *par);
 /* Pressure of every slot from the equation of state, then the rates: complete for owned slots (pressure and
    viscous parts, no body force; f only enters the hydrostatic part of the diffusion). */
@@ -56,11 +58,11 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
 void SPHAddBodyForces(SPHSlots *S, const CellList *cl, const PetscReal f[2], const SPHFrameState *st);
 /* The pairs the sums' loop tests on this rank (candidates) and those within the support 2h (pairs of two boundary
    particles are never tested), for the benchmarks. */
-void           SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within);
+void SPHPairCounts(const CellList *cl, PetscReal h, PetscInt64 *candidates, PetscInt64 *within);
 /* Which loop SPHComputeRates runs with these parameters: "vector4" (the pair list four pairs at a time,
    sph_iact4.h), "listed" (the pair list, one pair at a time), "cells" (-sph_list_skin 0) or "ordered"
    (-sph_reproducible). */
-const char    *SPHRatesLoop(const SPHParams *par);
+const char *SPHRatesLoop(const SPHParams *par);
 /* The constants of the pair sums for these parameters and body force. */
-void           SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k);
+void SPHIactConstsSet(const SPHParams *par, const PetscReal f[2], SPHIactConsts *k);
 #endif

@@ -46,11 +46,11 @@ typedef struct Scene {
   PetscReal lo[2], hi[2];           /* extent of the cell grid, m: every particle should stay inside */
   PetscReal tank_lo[2], tank_hi[2]; /* bounds of the first wall rows and the wall top: fluid below leak_top and
                                        outside [tank_lo, tank_hi] has leaked through a wall */
-  PetscReal leak_top;               /* the walls' top row (dx/2 below their top): a splash landing on a wall sits above */
-  PetscReal H;                      /* representative depth for the equation of state, m */
-  PetscBool roof;                   /* closed above: nothing may leave the cell grid (open: splashes over the walls
-                                       that leave the grid are removed and counted) */
-  void     *ctx;
+  PetscReal leak_top; /* the walls' top row (dx/2 below their top): a splash landing on a wall sits above */
+  PetscReal H;        /* representative depth for the equation of state, m */
+  PetscBool roof;     /* closed above: nothing may leave the cell grid (open: splashes over the walls
+                         that leave the grid are removed and counted) */
+  void *ctx;
   /* lays every particle once (called on every rank; the sink keeps those the rank owns) */
   PetscErrorCode (*lay)(struct Scene *, const SPHParams *, ParticleSink *);
   /* body force per unit mass at time t (gravity, or a moving frame's apparent gravity) */
@@ -132,20 +132,24 @@ typedef struct {
   PetscInt  endwall_body;   /* body of the right wall's rows above the bed (forces.csv), or SPH_NO_BODY */
 } TankGeometry;
 /* Reads -tank_length and -tank_height, rounded to whole multiples of dx so walls and fluid share one lattice. */
-PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, const SPHParams *par, TankGeometry *tank, PetscReal default_length, PetscReal default_height);
+PetscErrorCode TankGeometryFromOptions(MPI_Comm comm, const SPHParams *par, TankGeometry *tank,
+                                       PetscReal default_length, PetscReal default_height);
 /* Cell-grid extent and interior of the tank (walls outside the interior, headroom above); sets the leak test
    TankLeaked, which a scene with more solids replaces afterwards. */
-void           TankSetExtent(const TankGeometry *tank, const SPHParams *par, Scene *scene);
+void TankSetExtent(const TankGeometry *tank, const SPHParams *par, Scene *scene);
 /* Fluid below the walls' top row and outside [tank_lo, tank_hi] has gone through a wall. */
-PetscBool      TankLeaked(const struct Scene *scene, PetscReal t, PetscReal x, PetscReal y);
+PetscBool TankLeaked(const struct Scene *scene, PetscReal t, PetscReal x, PetscReal y);
 /* Density that the Tait equation gives at the given depth below a free surface (rho0 at or above it). */
-PetscReal      HydrostaticDensity(const SPHParams *par, PetscReal depth);
+PetscReal HydrostaticDensity(const SPHParams *par, PetscReal depth);
 /* Fluid on the lattice (i + 1/2) dx filling [x0, x1] x [0, y1], hydrostatic below y1. */
-PetscErrorCode TankLayFluidBlock(const SPHParams *par, PetscReal x0, PetscReal x1, PetscReal y0, PetscReal y1, PetscBool hydrostatic, ParticleSink *sink);
+PetscErrorCode TankLayFluidBlock(const SPHParams *par, PetscReal x0, PetscReal x1, PetscReal y0, PetscReal y1,
+                                 PetscBool hydrostatic, ParticleSink *sink);
 /* The outlines of the tank's solids for the no-penetration guard: the left and right walls up to -tank_height, the
    bed, and with roof the roof, each as thick as its rows; carried by body (SPH_NO_BODY: fixed). */
-PetscErrorCode TankAddSolids(const TankGeometry *tank, const SPHParams *par, PetscBool roof, PetscInt body, Scene *scene);
+PetscErrorCode TankAddSolids(const TankGeometry *tank, const SPHParams *par, PetscBool roof, PetscInt body,
+                             Scene *scene);
 /* wall_rows rows of boundary particles on the left, right and bottom walls, continuing the fluid lattice;
    surface(x) gives the free-surface height above x for the hydrostatic start (NULL: none). */
-PetscErrorCode TankLayWalls(const TankGeometry *tank, const SPHParams *par, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink);
+PetscErrorCode TankLayWalls(const TankGeometry *tank, const SPHParams *par, PetscReal (*surface)(void *, PetscReal),
+                            void *ctx, ParticleSink *sink);
 #endif

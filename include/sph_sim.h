@@ -12,7 +12,7 @@
 
 /* Why and where a step failed (the same on every rank once SimStep returns). */
 typedef struct {
-  SPHHealth  cause;               /* SPH_HEALTHY: no failure */
+  SPHHealth  cause; /* SPH_HEALTHY: no failure */
   PetscInt   step, kind;
   PetscReal  t, x[2], v[2], rho;
   PetscInt64 gid;
@@ -24,39 +24,39 @@ typedef struct Sim {
   SPHParams   par;
   Scene       scene;
   Decomp      dec;
-  Migrator    mig;                /* also holds the conserved counts, mass and id checksums */
+  Migrator    mig; /* also holds the conserved counts, mass and id checksums */
   Halo        halo;
   CellList    cl;
-  SPHSlots    slots;              /* values and rates per cell-list slot */
-  DM          sw;                 /* the fields of the particle table; ghosts live outside it */
+  SPHSlots    slots; /* values and rates per cell-list slot */
+  DM          sw;    /* the fields of the particle table; ghosts live outside it */
   PetscReal   t, dt;
   PetscInt    step;
-  PetscInt    nmoving;            /* moving boundary particles (0: no body motion work) */
+  PetscInt    nmoving; /* moving boundary particles (0: no body motion work) */
   /* stage-n values of the predictor-corrector, grown only when the local count grows */
-  PetscInt    cap;
-  PetscReal  *x0, *v0, *rho0;
-  PetscReal   vmax_prev;          /* fastest fluid particle of the last step on this rank */
+  PetscInt   cap;
+  PetscReal *x0, *v0, *rho0;
+  PetscReal  vmax_prev; /* fastest fluid particle of the last step on this rank */
   /* the checks every step makes */
   SPHHealthLimits health;
-  SimFault    fault;
-  PetscInt    nremoved;           /* fluid particles that left an open tank over its walls, all ranks */
-  PetscInt    nguarded;           /* times the no-penetration guard put a fluid particle of this rank back out of a
-                                     solid, over the run (after a restart rank 0 holds the checkpoint's total) */
-  PetscReal  *fw;                 /* -sph_wall adami with moving walls or a turning frame: per owned particle, the
-                                     body force its wall pressure extrapolates with */
-  PetscInt    fwcap;
-  PetscInt   *leave, nleave, cap_leave; /* local indices of this step's leavers */
-  PetscBool   rates_valid;        /* the slots' rates belong to the current particles */
-  PetscBool   built;              /* ghosts, cells, slots and pairs were just built at the current positions (to
-                                     measure the work after a migration): the next evaluation takes them */
-  PetscInt    nreused;            /* evaluations that reused the pair list, ghosts and slots of the one before */
-  PetscInt    list_age;           /* steps that began on the pair list since it was listed */
-  PetscInt    nrebalance;         /* times the domain was cut anew (-sph_rebalance) */
-  PetscReal   imbalance_cut;      /* the same right after the last new cuts (0 before any) */
-  PetscReal   work;               /* this rank's work per evaluation on its last neighbours (BuildNeighbours) */
-  PetscReal   work_sum, work_max_sum; /* this rank's and the largest rank's work summed over the steps of this run */
-  CheckpointOptions ckpt;         /* -checkpoint_*, -restart */
-  RunCounters run;                /* the run loop's output counters, carried by checkpoints */
+  SimFault        fault;
+  PetscInt        nremoved; /* fluid particles that left an open tank over its walls, all ranks */
+  PetscInt        nguarded; /* times the no-penetration guard put a fluid particle of this rank back out of a
+                               solid, over the run (after a restart rank 0 holds the checkpoint's total) */
+  PetscReal *fw;            /* -sph_wall adami with moving walls or a turning frame: per owned particle, the
+                               body force its wall pressure extrapolates with */
+  PetscInt  fwcap;
+  PetscInt *leave, nleave, cap_leave; /* local indices of this step's leavers */
+  PetscBool rates_valid;              /* the slots' rates belong to the current particles */
+  PetscBool built;                    /* ghosts, cells, slots and pairs were just built at the current positions (to
+                                         measure the work after a migration): the next evaluation takes them */
+  PetscInt  nreused;                  /* evaluations that reused the pair list, ghosts and slots of the one before */
+  PetscInt  list_age;                 /* steps that began on the pair list since it was listed */
+  PetscInt  nrebalance;               /* times the domain was cut anew (-sph_rebalance) */
+  PetscReal imbalance_cut;            /* the same right after the last new cuts (0 before any) */
+  PetscReal work;                     /* this rank's work per evaluation on its last neighbours (BuildNeighbours) */
+  PetscReal work_sum, work_max_sum;   /* this rank's and the largest rank's work summed over the steps of this run */
+  CheckpointOptions ckpt;             /* -checkpoint_*, -restart */
+  RunCounters       run;              /* the run loop's output counters, carried by checkpoints */
 } Sim;
 
 /* PetscLogEvents of the phases, registered once (SimRegisterEvents). */
@@ -88,7 +88,10 @@ PetscErrorCode SimRedistribute(Sim *sim);
    balances (the first cuts balance particle counts, which the sums' pairs do not follow at surfaces and walls). */
 PetscErrorCode SimBalanceLaid(Sim *sim);
 /* Whether the evaluations keep a pair list: not with -sph_list_skin 0 nor -sph_reproducible. */
-static inline PetscBool SimListing(const SPHParams *par) { return par->list_skin > 0 && !par->reproducible ? PETSC_TRUE : PETSC_FALSE; }
+static inline PetscBool SimListing(const SPHParams *par)
+{
+  return par->list_skin > 0 && !par->reproducible ? PETSC_TRUE : PETSC_FALSE;
+}
 /* Ghosts, cells, slots and (when SimListing) the pair lists of the particles P, from scratch (src/driver/sim.c). */
 PetscErrorCode SimBuildNeighbours(Sim *sim, ParticleView *P);
 /* After a migration: new cuts if the ranks' work is out of balance by more than -sph_rebalance (balance.c). */
@@ -110,7 +113,7 @@ int SimSignalCaught(void);
    handler of SIGTERM (PETSc installs it once, in PetscInitialize, and does not touch SIGUSR1). */
 PetscErrorCode SimSignalsInstall(void);
 /* "TERM", "USR1" */
-const char    *SimSignalName(int sig);
+const char *SimSignalName(int sig);
 /* The whole run: steps to tfinal (or -sph_max_steps) with measurements, output, progress line and summary
    (src/driver/run.c). */
 PetscErrorCode SimRun(Sim *sim);

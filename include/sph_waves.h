@@ -46,8 +46,8 @@ static inline void sph_solitary_velocity(double H, double d, double g, double x,
 static inline void sph_solitary_velocity_linear(double H, double d, double g, double x, double y, double *u, double *w)
 {
   const double c = sph_solitary_c(H, d, g);
-  *u = c * sph_solitary_eta(H, d, x) / d;
-  *w = -y * c / d * sph_solitary_deta(H, d, x);
+  *u             = c * sph_solitary_eta(H, d, x) / d;
+  *w             = -y * c / d * sph_solitary_deta(H, d, x);
 }
 
 /* ---- linear waves ---- */
@@ -82,7 +82,11 @@ static inline void sph_stroke_periodic(double S, double T, double tr, double t, 
 {
   const double w = 2.0 * M_PI / T;
   double       r = 1.0, dr = 0.0;
-  if (t < 0) { *X = 0; *V = 0; return; }
+  if (t < 0) {
+    *X = 0;
+    *V = 0;
+    return;
+  }
   if (t < tr) {
     r  = 0.5 * (1.0 - cos(M_PI * t / tr));
     dr = 0.5 * M_PI / tr * sin(M_PI * t / tr);
@@ -98,7 +102,11 @@ static inline void sph_stroke_goring(double H, double d, double g, double t, dou
 {
   const double k = sph_solitary_k(H, d), c = sph_solitary_c(H, d, g), a = H / (k * d), kl = acosh(1.0 / sqrt(0.002));
   double       x = 0.0;
-  if (t < 0) { *X = 0; *V = 0; return; }
+  if (t < 0) {
+    *X = 0;
+    *V = 0;
+    return;
+  }
   for (int it = 0; it < 80; it++) {
     const double th = tanh(k * (c * t - x) - kl), f = x - a * (th + tanh(kl)), df = 1.0 + a * k * (1.0 - th * th);
     const double dx = f / df;
@@ -107,8 +115,8 @@ static inline void sph_stroke_goring(double H, double d, double g, double t, dou
   }
   {
     const double ch = cosh(k * (c * t - x) - kl);
-    *X = x;
-    *V = c * H / (d * ch * ch + H);
+    *X              = x;
+    *V              = c * H / (d * ch * ch + H);
   }
 }
 /* The paddle's accelerations d2X/dt2 of the two strokes (a moving wall's pressure needs them). */

@@ -1,6 +1,7 @@
-static const char help[] = "sphwave: a 2-D numerical wave tank by Smoothed Particle Hydrodynamics (Dalrymple & Knio 2001).\n"
-                           "Run a scene with:  mpirun -n 2 sphwave -options_file input/breaking.opts [-option value ...]\n"
-                           "Options are grouped as -sph_* (scheme), -tank_* and -<scene>_* (geometry), -output_* (files).\n\n";
+static const char help[] =
+    "sphwave: a 2-D numerical wave tank by Smoothed Particle Hydrodynamics (Dalrymple & Knio 2001).\n"
+    "Run a scene with:  mpirun -n 2 sphwave -options_file input/breaking.opts [-option value ...]\n"
+    "Options are grouped as -sph_* (scheme), -tank_* and -<scene>_* (geometry), -output_* (files).\n\n";
 
 #include <errno.h>
 #include <stdio.h>
@@ -28,9 +29,12 @@ static PetscErrorCode Main(void)
   } else if (dry) {
     PetscCall(InputCheckUnusedOptions(sim->comm));
     PetscCall(SimPlan(sim));
-  } else PetscCall(SimRun(sim));
+  } else
+    PetscCall(SimRun(sim));
   PetscCall(SimDestroy(&sim));
-  if (has_help) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\nPETSc's own options (solvers, logging, debugging): sphwave -help -help_petsc\n"));
+  if (has_help)
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                          "\nPETSc's own options (solvers, logging, debugging): sphwave -help -help_petsc\n"));
   PetscFunctionReturn(0);
 }
 
@@ -39,14 +43,16 @@ static PetscErrorCode Main(void)
 static PetscBool TakeHelp(int *argc, char **argv)
 {
   PetscBool found = PETSC_FALSE, petsc = PETSC_FALSE;
-  int       k, m = 1;
+  int       k, m                       = 1;
 
   for (k = 1; k < *argc; k++)
     if (!strcmp(argv[k], "-help_petsc")) petsc = PETSC_TRUE;
   if (petsc) return PETSC_FALSE;
   for (k = 1; k < *argc; k++) {
-    if (!strcmp(argv[k], "-help") || !strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) found = PETSC_TRUE;
-    else argv[m++] = argv[k];
+    if (!strcmp(argv[k], "-help") || !strcmp(argv[k], "--help") || !strcmp(argv[k], "-h"))
+      found = PETSC_TRUE;
+    else
+      argv[m++] = argv[k];
   }
   *argc   = m;
   argv[m] = NULL;
@@ -86,8 +92,10 @@ int main(int argc, char **argv)
   if (bad) {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     if (rank == 0) {
-      if (err == EINVAL) fprintf(stderr, "sphwave: error: -options_file needs a file name\n");
-      else fprintf(stderr, "sphwave: error: -options_file %s: cannot read it (%s)\n", argv[bad], strerror(err));
+      if (err == EINVAL)
+        fprintf(stderr, "sphwave: error: -options_file needs a file name\n");
+      else
+        fprintf(stderr, "sphwave: error: -options_file %s: cannot read it (%s)\n", argv[bad], strerror(err));
     }
     MPI_Finalize();
     return 1;
@@ -101,7 +109,7 @@ int main(int argc, char **argv)
   PetscCall(SimSignalsInstall()); /* after PetscInitialize, which installs PETSc's handler of SIGTERM */
   ierr = Main();
   if (ierr && InputErrorRaised()) { /* the one line is printed: no banner, status 1 */
-    (void)InputErrorExit(1, 5.0); /* an error of one rank ends all of them */
+    (void)InputErrorExit(1, 5.0);   /* an error of one rank ends all of them */
     (void)PetscFinalize();
     MPI_Finalize();
     return 1;

@@ -10,8 +10,17 @@
 static void Params(SPHParams *par, PetscReal alpha, PetscReal visc_boundary)
 {
   memset(par, 0, sizeof(*par));
-  par->dx = 0.01; par->h = 0.013; par->rho0 = 1000; par->gamma = 7; par->B = 1e5; par->c0 = 10;
-  par->alpha = alpha; par->beta = 0.1 * alpha; par->visc_boundary = visc_boundary; par->delta = 0.1; par->nu = 1e-3;
+  par->dx            = 0.01;
+  par->h             = 0.013;
+  par->rho0          = 1000;
+  par->gamma         = 7;
+  par->B             = 1e5;
+  par->c0            = 10;
+  par->alpha         = alpha;
+  par->beta          = 0.1 * alpha;
+  par->visc_boundary = visc_boundary;
+  par->delta         = 0.1;
+  par->nu            = 1e-3;
 }
 
 /* Particle i (fluid) moves at 1 m/s toward particle j (kind kj, at rest) one spacing away, both at rho0 so the
@@ -49,27 +58,38 @@ static PetscReal Uniform(PetscReal a, PetscReal b) { return a + (b - a) * rand()
 
 static void RandomPart(SPHPart *p, PetscInt kind)
 {
-  p->vx = Uniform(-1, 1); p->vy = Uniform(-1, 1); p->rho = Uniform(990, 1010); p->m = Uniform(0.09, 0.11); p->kind = kind;
-  p->p  = sph_eos_pressure(p->rho, 1000, 1e5, 7);
+  p->vx   = Uniform(-1, 1);
+  p->vy   = Uniform(-1, 1);
+  p->rho  = Uniform(990, 1010);
+  p->m    = Uniform(0.09, 0.11);
+  p->kind = kind;
+  p->p    = sph_eos_pressure(p->rho, 1000, 1e5, 7);
   sph_part_derive(p);
 }
 
-static void Variant(const SPHIactConsts *k, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li, const PetscReal *Lj, PetscReal dx, PetscReal dy, SPHRate *ri, SPHRate *rj, int v)
+static void Variant(const SPHIactConsts *k, const SPHPart *pi, const SPHPart *pj, const PetscReal *Li,
+                    const PetscReal *Lj, PetscReal dx, PetscReal dy, SPHRate *ri, SPHRate *rj, int v)
 {
   const PetscReal r2 = dx * dx + dy * dy;
   /* visc (none, artificial, laminar, both), diff, kgc as compile-time constants, as in the rates' variant table */
-#define V(n, VISC, DIFF, KGC) \
-  case n: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, VISC, DIFF, KGC); break;
+#define V(n, VISC, DIFF, KGC)                                               \
+  case n:                                                                   \
+    sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, VISC, DIFF, KGC); \
+    break;
   switch (v) {
-    V(0, 0, 0, 0) V(1, 1, 0, 0) V(2, 0, 1, 0) V(3, 1, 1, 0) V(4, 0, 2, 0) V(5, 1, 2, 0)
-    V(6, 0, 0, 1) V(7, 1, 0, 1) V(8, 0, 1, 1) V(9, 1, 1, 1) V(10, 0, 2, 1) V(11, 1, 2, 1)
-    V(12, 2, 0, 0) V(13, 3, 0, 0) V(14, 2, 2, 0) V(15, 3, 2, 0) V(16, 2, 0, 1) V(17, 3, 2, 1)
-  default: sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 3, 1, 1); break;
+    V(0, 0, 0, 0)
+    V(1, 1, 0, 0) V(2, 0, 1, 0) V(3, 1, 1, 0) V(4, 0, 2, 0) V(5, 1, 2, 0) V(6, 0, 0, 1) V(7, 1, 0, 1) V(8, 0, 1, 1)
+        V(9, 1, 1, 1) V(10, 0, 2, 1) V(11, 1, 2, 1) V(12, 2, 0, 0) V(13, 3, 0, 0) V(14, 2, 2, 0) V(15, 3, 2, 0)
+            V(16, 2, 0, 1) V(17, 3, 2, 1) default : sph_iact_rates(k, pi, pj, Li, Lj, dx, dy, r2, ri, rj, 3, 1, 1);
+    break;
   }
 #undef V
 }
 
-static int SameRate(const SPHRate *a, const SPHRate *b) { return a->drho == b->drho && a->ax == b->ax && a->ay == b->ay && a->mu == b->mu; }
+static int SameRate(const SPHRate *a, const SPHRate *b)
+{
+  return a->drho == b->drho && a->ax == b->ax && a->ay == b->ay && a->mu == b->mu;
+}
 
 /* The symmetric update of both particles equals the i-side of (i, j) plus the i-side of (j, i), bit for bit,
    over random pairs of every kind combination and every variant; moving pairs also change something. */
@@ -77,7 +97,7 @@ START_TEST(pair_symmetric_equals_one_sided)
 {
   SPHParams       par;
   SPHIactConsts   k;
-  const PetscReal f[2] = {0.3, -9.81};
+  const PetscReal f[2]    = {0.3, -9.81};
   PetscInt        changed = 0;
 
   srand(4242);
@@ -85,17 +105,20 @@ START_TEST(pair_symmetric_equals_one_sided)
   SPHIactConstsSet(&par, f, &k);
   for (int v = 0; v < 19; v++) {
     for (int trial = 0; trial < 200; trial++) {
-      const PetscInt ki = trial % 3 == 2 ? SPH_KIND_BOUNDARY : SPH_KIND_FLUID, kj = trial % 3 == 1 ? SPH_KIND_MOVING : SPH_KIND_FLUID;
-      SPHPart        pi, pj;
-      PetscReal      Li[3] = {Uniform(0.8, 1.2), Uniform(-0.1, 0.1), Uniform(0.8, 1.2)}, Lj[3] = {Uniform(0.8, 1.2), Uniform(-0.1, 0.1), Uniform(0.8, 1.2)};
+      const PetscInt ki = trial % 3 == 2 ? SPH_KIND_BOUNDARY : SPH_KIND_FLUID,
+                     kj = trial % 3 == 1 ? SPH_KIND_MOVING : SPH_KIND_FLUID;
+      SPHPart   pi, pj;
+      PetscReal Li[3]   = {Uniform(0.8, 1.2), Uniform(-0.1, 0.1), Uniform(0.8, 1.2)},
+                Lj[3]   = {Uniform(0.8, 1.2), Uniform(-0.1, 0.1), Uniform(0.8, 1.2)};
       const PetscReal r = Uniform(0.05, 1.99) * par.h, th = Uniform(0, 2 * M_PI), dx = r * cos(th), dy = r * sin(th);
-      SPHRate        ri = {0.5, 0.1, -0.2, 0}, rj = {-0.5, 0.2, 0.1, 0}, ri1 = ri, rj1 = rj, scratch = {0, 0, 0, 0};
+      SPHRate         ri = {0.5, 0.1, -0.2, 0}, rj = {-0.5, 0.2, 0.1, 0}, ri1 = ri, rj1 = rj, scratch = {0, 0, 0, 0};
       RandomPart(&pi, ki);
       RandomPart(&pj, kj);
       Variant(&k, &pi, &pj, Li, Lj, dx, dy, &ri, &rj, v);
       Variant(&k, &pi, &pj, Li, Lj, dx, dy, &ri1, &scratch, v);
       Variant(&k, &pj, &pi, Lj, Li, -dx, -dy, &rj1, &scratch, v);
-      ck_assert_msg(SameRate(&ri, &ri1) && SameRate(&rj, &rj1), "variant %d trial %d: the pair update is not the two one-sided updates", v, trial);
+      ck_assert_msg(SameRate(&ri, &ri1) && SameRate(&rj, &rj1),
+                    "variant %d trial %d: the pair update is not the two one-sided updates", v, trial);
       if (ri.ax != 0.1) changed++;
     }
   }
@@ -121,11 +144,13 @@ static PetscReal LaminarAx(PetscReal nu, PetscReal visc_boundary, PetscInt kind,
   for (int a = -3; a <= 3; a++)
     for (int b = -3; b <= 3; b++) {
       const PetscReal ddx = -a * dx, ddy = -b * dx, r2 = ddx * ddx + ddy * ddy; /* x_i - x_j */
-      SPHPart         pj  = {U * sin(kw * (y0 + b * dx)), 0, 1000, 0, 1000 * dx * dx, kind, 0, 0};
+      SPHPart         pj = {U * sin(kw * (y0 + b * dx)), 0, 1000, 0, 1000 * dx * dx, kind, 0, 0};
       if ((a == 0 && b == 0) || r2 >= 4 * par.h * par.h) continue;
       sph_part_derive(&pj);
-      if (visc == 2) sph_iact_rates(&k, &pi, &pj, NULL, NULL, ddx, ddy, r2, &ri, &scratch, 2, 0, 0);
-      else sph_iact_rates(&k, &pi, &pj, NULL, NULL, ddx, ddy, r2, &ri, &scratch, 0, 0, 0);
+      if (visc == 2)
+        sph_iact_rates(&k, &pi, &pj, NULL, NULL, ddx, ddy, r2, &ri, &scratch, 2, 0, 0);
+      else
+        sph_iact_rates(&k, &pi, &pj, NULL, NULL, ddx, ddy, r2, &ri, &scratch, 0, 0, 0);
     }
   ck_assert_double_eq_tol(ri.ay, 0.0, 1e-12);
   return ri.ax;

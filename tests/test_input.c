@@ -26,14 +26,26 @@ START_TEST(leak_advice)
   Sim *sim = calloc(1, sizeof(*sim));
   char msg[1024];
 
-  sim->par.dx = 0.003; sim->par.cfl = 1.0; sim->dt = 1.6e-4; sim->par.wall_guard = PETSC_FALSE;
-  sim->fault = (SimFault){.cause = SPH_FAULT_LEAK, .step = 98, .kind = SPH_KIND_FLUID, .t = 0.019, .v = {-0.52, -2.75}, .rho = 1098};
+  sim->par.dx         = 0.003;
+  sim->par.cfl        = 1.0;
+  sim->dt             = 1.6e-4;
+  sim->par.wall_guard = PETSC_FALSE;
+  SimFault f          = {.cause = SPH_FAULT_LEAK, .step = 98, .kind = SPH_KIND_FLUID, .t = 0.019};
+  f.v[0]              = -0.52;
+  f.v[1]              = -2.75;
+  f.rho               = 1098;
+  sim->fault          = f;
   ck_assert(SimFaultMessage(sim, msg, sizeof(msg)) == 0);
   ck_assert_msg(strstr(msg, "time step is too large") && strstr(msg, "reduce -sph_cfl (now 1"), "%s", msg);
-  sim->par.dx = 0.001; sim->par.cfl = 0.3; sim->dt = 2.6e-5;
-  sim->fault.v[0] = 0.0243; sim->fault.v[1] = -0.11;
+  sim->par.dx     = 0.001;
+  sim->par.cfl    = 0.3;
+  sim->dt         = 2.6e-5;
+  sim->fault.v[0] = 0.0243;
+  sim->fault.v[1] = -0.11;
   ck_assert(SimFaultMessage(sim, msg, sizeof(msg)) == 0);
-  ck_assert_msg(strstr(msg, "moved it 0.0029 of a spacing") && strstr(msg, "will not keep it out") && strstr(msg, "-sph_wall_guard") && !strstr(msg, "reduce -sph_cfl"), "%s", msg);
+  ck_assert_msg(strstr(msg, "moved it 0.0029 of a spacing") && strstr(msg, "will not keep it out") &&
+                    strstr(msg, "-sph_wall_guard") && !strstr(msg, "reduce -sph_cfl"),
+                "%s", msg);
   free(sim);
 }
 END_TEST

@@ -8,8 +8,8 @@
 /* A tank that surges with X(t) and rolls with theta(t) about a pivot that sits at piv in tank coordinates and at
    piv + (X, 0) in the laboratory. */
 static const double G = 9.81, PIV[2] = {0.8, 0.1};
-static double Xs(double t) { return 0.05 * sin(2.1 * t) + 0.01 * t * t; }
-static double Th(double t) { return 0.3 * sin(1.7 * t + 0.4); }
+static double       Xs(double t) { return 0.05 * sin(2.1 * t) + 0.01 * t * t; }
+static double       Th(double t) { return 0.3 * sin(1.7 * t + 0.4); }
 
 /* Laboratory position at time t of the point with tank coordinates r0 + u t. */
 static void Lab(double t, const double r0[2], const double u[2], double p[2])
@@ -23,14 +23,14 @@ static void Lab(double t, const double r0[2], const double u[2], double p[2])
 static void State(double t, SPHFrameState *st)
 {
   const double e = 1e-4;
-  st->theta    = Th(t);
-  st->omega    = (Th(t + e) - Th(t - e)) / (2 * e);
-  st->alpha    = (Th(t + e) - 2 * Th(t) + Th(t - e)) / (e * e);
-  st->accel[0] = (Xs(t + e) - 2 * Xs(t) + Xs(t - e)) / (e * e);
-  st->accel[1] = 0;
-  st->pivot[0] = PIV[0];
-  st->pivot[1] = PIV[1];
-  st->g        = G;
+  st->theta      = Th(t);
+  st->omega      = (Th(t + e) - Th(t - e)) / (2 * e);
+  st->alpha      = (Th(t + e) - 2 * Th(t) + Th(t - e)) / (e * e);
+  st->accel[0]   = (Xs(t + e) - 2 * Xs(t) + Xs(t - e)) / (e * e);
+  st->accel[1]   = 0;
+  st->pivot[0]   = PIV[0];
+  st->pivot[1]   = PIV[1];
+  st->g          = G;
 }
 
 /* A point that moves at constant velocity u in the tank has no relative acceleration, so the force that is not
@@ -43,8 +43,8 @@ START_TEST(frame_force_is_the_kinematics_of_the_tank)
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 3; j++)
       for (double t = 0.1; t < 3; t += 0.7) {
-        const double e = 1e-3;
-        double       pm[2], p0[2], pp[2], alab[2], x[2], f[2], fi[2], want[2];
+        const double  e = 1e-3;
+        double        pm[2], p0[2], pp[2], alab[2], x[2], f[2], fi[2], want[2];
         SPHFrameState st;
         Lab(t - e, r0[i], u[j], pm);
         Lab(t, r0[i], u[j], p0);
@@ -81,10 +81,10 @@ END_TEST
    with the error of a cubic spline, O(dt^4) in the value and O(dt^2) in the second derivative; it holds the ends. */
 START_TEST(series_reproduces_a_sine_and_its_derivatives)
 {
-  const int  n = 401;
-  double     t[401], y[401], w = 2 * M_PI / 1.3;
-  SPHSeries  s;
-  double     v, dv, d2v, emax[3] = {0, 0, 0};
+  const int n = 401;
+  double    t[401], y[401], w = 2 * M_PI / 1.3;
+  SPHSeries s;
+  double    v, dv, d2v, emax[3] = {0, 0, 0};
   for (int k = 0; k < n; k++) {
     t[k] = 0.01 * k;
     y[k] = 0.032 * sin(w * t[k]) * sin(w * t[k]); /* starts and ends at rest in value and slope */
@@ -92,10 +92,11 @@ START_TEST(series_reproduces_a_sine_and_its_derivatives)
   ck_assert_int_eq(sph_series_create(n, t, y, &s), 0);
   for (double tt = 0.5; tt < 3.5; tt += 0.0037) {
     sph_series_eval(&s, tt, &v, &dv, &d2v);
-    const double ex = 0.032 * sin(w * tt) * sin(w * tt), edv = 0.032 * w * sin(2 * w * tt), ed2 = 0.032 * 2 * w * w * cos(2 * w * tt);
-    emax[0] = fmax(emax[0], fabs(v - ex));
-    emax[1] = fmax(emax[1], fabs(dv - edv));
-    emax[2] = fmax(emax[2], fabs(d2v - ed2));
+    const double ex = 0.032 * sin(w * tt) * sin(w * tt), edv = 0.032 * w * sin(2 * w * tt),
+                 ed2 = 0.032 * 2 * w * w * cos(2 * w * tt);
+    emax[0]          = fmax(emax[0], fabs(v - ex));
+    emax[1]          = fmax(emax[1], fabs(dv - edv));
+    emax[2]          = fmax(emax[2], fabs(d2v - ed2));
   }
   ck_assert_double_le(emax[0], 1e-7);
   ck_assert_double_le(emax[1], 1e-4);

@@ -10,14 +10,31 @@ static PetscInt Column(PetscReal *x, PetscReal *y, PetscBool *mv, PetscReal y0, 
 {
   PetscInt n = 0;
   for (PetscInt i = 0; i < W; i++) {
-    for (int r = 0; r < 2; r++) { x[n] = i; y[n] = -0.5 - r; mv[n++] = PETSC_FALSE; }
-    for (PetscInt k = 0; k < nm; k++) { x[n] = i; y[n] = y0 + k; mv[n++] = i > 0 && i < W - 1; }
-    for (PetscReal yy = y0 + nm; yy < 8.6; yy += 1.0) { x[n] = i; y[n] = yy; mv[n++] = PETSC_FALSE; }
+    for (int r = 0; r < 2; r++) {
+      x[n]    = i;
+      y[n]    = -0.5 - r;
+      mv[n++] = PETSC_FALSE;
+    }
+    for (PetscInt k = 0; k < nm; k++) {
+      x[n]    = i;
+      y[n]    = y0 + k;
+      mv[n++] = i > 0 && i < W - 1;
+    }
+    for (PetscReal yy = y0 + nm; yy < 8.6; yy += 1.0) {
+      x[n]    = i;
+      y[n]    = yy;
+      mv[n++] = PETSC_FALSE;
+    }
   }
   return n;
 }
 
-static PetscReal Floor(void *ctx, PetscReal x, PetscReal y) { (void)ctx; (void)x; return y; } /* wall at y = 0 */
+static PetscReal Floor(void *ctx, PetscReal x, PetscReal y)
+{
+  (void)ctx;
+  (void)x;
+  return y;
+} /* wall at y = 0 */
 
 START_TEST(lattice_stays)
 {
@@ -35,17 +52,17 @@ END_TEST
 /* Rows laid a half spacing too high (the staircase gap on a slope) spread down to an even spacing. */
 START_TEST(gap_closes)
 {
-  PetscReal x[400], y[400];
-  PetscBool mv[400];
+  PetscReal      x[400], y[400];
+  PetscBool      mv[400];
   const PetscInt W = 20, nm = 4;
-  PetscInt  n = Column(x, y, mv, 1.0, nm, W), done;
-  PetscReal last;
+  PetscInt       n = Column(x, y, mv, 1.0, nm, W), done;
+  PetscReal      last;
   ck_assert_int_eq(SPHPack(&(SPHPackSet){n, x, y, mv}, 1.0, 2000, Floor, NULL, 0.25, &done, &last), 0);
   ck_assert(last < 1e-4);
   /* the middle column (periodic along x in effect: its neighbours moved alike) */
   {
-    const PetscInt base = (W / 2) * (n / W) + 2; /* first movable point of that column */
-    const PetscReal even = (5.0 - (-0.5)) / 5;   /* boundary row to the first fixed row above (y = 5), five gaps */
+    const PetscInt  base = (W / 2) * (n / W) + 2; /* first movable point of that column */
+    const PetscReal even = (5.0 - (-0.5)) / 5;    /* boundary row to the first fixed row above (y = 5), five gaps */
     for (PetscInt k = 0; k < nm; k++) ck_assert_double_eq_tol(y[base + k], -0.5 + (k + 1) * even, 0.03);
   }
 }
@@ -54,11 +71,11 @@ END_TEST
 /* A point laid nearly on the wall moves away from it, though it starts closer than the clearance allowed. */
 START_TEST(too_close_moves_away)
 {
-  PetscReal x[400], y[400];
-  PetscBool mv[400];
+  PetscReal      x[400], y[400];
+  PetscBool      mv[400];
   const PetscInt W = 20;
-  PetscInt  n = Column(x, y, mv, 0.5, 4, W), done, base = (W / 2) * (n / W) + 2;
-  PetscReal last;
+  PetscInt       n = Column(x, y, mv, 0.5, 4, W), done, base = (W / 2) * (n / W) + 2;
+  PetscReal      last;
   y[base] = 0.05;
   ck_assert_int_eq(SPHPack(&(SPHPackSet){n, x, y, mv}, 1.0, 2000, Floor, NULL, 0.25, &done, &last), 0);
   ck_assert(y[base] > 0.3);

@@ -44,9 +44,11 @@ START_TEST(kernel_wall_share)
   ck_assert(fabs(sph_kernel_wall_share(SPH_KERNEL_CUBIC, 1.3, 1) - 0.9596) < 1e-4);
   ck_assert(fabs(sph_kernel_wall_share(SPH_KERNEL_CUBIC, 2.0, 1) - 0.7346) < 1e-4);
   ck_assert(fabs(sph_kernel_wall_share(SPH_KERNEL_CUBIC, 2.0, 2) - 0.9752) < 1e-4);
-  ck_assert(sph_kernel_wall_share(SPH_KERNEL_CUBIC, 1.3, 2) == 1.0 && sph_kernel_wall_share(SPH_KERNEL_CUBIC, 2.0, 3) == 1.0);
+  ck_assert(sph_kernel_wall_share(SPH_KERNEL_CUBIC, 1.3, 2) == 1.0 &&
+            sph_kernel_wall_share(SPH_KERNEL_CUBIC, 2.0, 3) == 1.0);
   for (double hc = 0.8; hc <= 3.0; hc += 0.1)
-    for (int R = 1; R < 8; R++) ck_assert(sph_kernel_wall_share(SPH_KERNEL_CUBIC, hc, R + 1) >= sph_kernel_wall_share(SPH_KERNEL_CUBIC, hc, R));
+    for (int R = 1; R < 8; R++)
+      ck_assert(sph_kernel_wall_share(SPH_KERNEL_CUBIC, hc, R + 1) >= sph_kernel_wall_share(SPH_KERNEL_CUBIC, hc, R));
 }
 END_TEST
 
@@ -55,8 +57,10 @@ START_TEST(kernel_gradient_matches_fd)
   const double h = 0.7, e = 1e-6;
   for (double r = 0.01; r < 2.0 * h; r += 0.013) {
     const double fd = (sph_kernel_w(r + e, h) - sph_kernel_w(r - e, h)) / (2 * e);
-    ck_assert_msg(fabs(fd - sph_kernel_dwdr(r, h)) < 1e-6 * sph_kernel_sigma(h), "r = %g: dW/dr %g vs FD %g", r, sph_kernel_dwdr(r, h), fd);
-    ck_assert_msg(fabs(sph_kernel_f(r, h) * r - sph_kernel_dwdr(r, h)) < 1e-12 * sph_kernel_sigma(h), "F(r) r != dW/dr at r = %g", r);
+    ck_assert_msg(fabs(fd - sph_kernel_dwdr(r, h)) < 1e-6 * sph_kernel_sigma(h), "r = %g: dW/dr %g vs FD %g", r,
+                  sph_kernel_dwdr(r, h), fd);
+    ck_assert_msg(fabs(sph_kernel_f(r, h) * r - sph_kernel_dwdr(r, h)) < 1e-12 * sph_kernel_sigma(h),
+                  "F(r) r != dW/dr at r = %g", r);
   }
 }
 END_TEST
@@ -81,9 +85,11 @@ START_TEST(precomputed_forms_agree)
     double kf[6];
     sph_kernel_f_consts(SPH_KERNEL_CUBIC, h, kf);
     for (double r = 1e-3 * h; r < 2.2 * h; r += 0.0137 * h) {
-      ck_assert_msg(fabs(sph_kernel_f_r2(r * r, kf) - sph_kernel_f(r, h)) <= 1e-13 * fabs(sph_kernel_f(0.0, h)), "F at h = %g, r = %g", h, r);
+      ck_assert_msg(fabs(sph_kernel_f_r2(r * r, kf) - sph_kernel_f(r, h)) <= 1e-13 * fabs(sph_kernel_f(0.0, h)),
+                    "F at h = %g, r = %g", h, r);
       const double rho_i = 1000 + 7 * r / h, rho_j = 1003 - 5 * r / h, m = 0.37 * h * h;
-      ck_assert(sph_diffusion_rate_v(0.3, rho_i, rho_j, m / rho_j, 0.2, -r, r * r, 0.01 * h * h) == sph_diffusion_rate(0.3, rho_i, rho_j, m, 0.2, -r, r * r, 0.01 * h * h));
+      ck_assert(sph_diffusion_rate_v(0.3, rho_i, rho_j, m / rho_j, 0.2, -r, r * r, 0.01 * h * h) ==
+                sph_diffusion_rate(0.3, rho_i, rho_j, m, 0.2, -r, r * r, 0.01 * h * h));
     }
     for (double e = -1e-9; e <= 1e-9; e += 1e-10) {
       const double r = h * (1 + e);
@@ -95,8 +101,9 @@ START_TEST(precomputed_forms_agree)
 END_TEST
 
 /* The Wendland C2 kernel: its integral is 1 and its lattice sum falls towards it as h/dx grows (1.0105 at 1.3,
-   1.0012 at 2: the kernel is meant for h = 1.5-2.5 dx), F r = dW/dr against a finite difference, zero at and beyond 2h with zero slope there, and the pair sums'
-   precomputed F equals the plain one; the wall share at h = 2 dx is full from 4 rows, 0.98 of it with 2. */
+   1.0012 at 2: the kernel is meant for h = 1.5-2.5 dx), F r = dW/dr against a finite difference, zero at and beyond 2h
+   with zero slope there, and the pair sums' precomputed F equals the plain one; the wall share at h = 2 dx is full from
+   4 rows, 0.98 of it with 2. */
 START_TEST(wendland_kernel)
 {
   double s = 0;
@@ -109,7 +116,8 @@ START_TEST(wendland_kernel)
       double l = 0;
       for (int i = -8; i <= 8; i++)
         for (int j = -8; j <= 8; j++) l += sph_wendland_w(sqrt((double)(i * i + j * j)), hc);
-      ck_assert_msg(l > 1.0 && l < last && (hc < 1.95 || l - 1.0 < 1.5e-3), "h/dx = %g: Wendland lattice sum %.6f", hc, l);
+      ck_assert_msg(l > 1.0 && l < last && (hc < 1.95 || l - 1.0 < 1.5e-3), "h/dx = %g: Wendland lattice sum %.6f", hc,
+                    l);
       last = l;
     }
   }
@@ -117,18 +125,23 @@ START_TEST(wendland_kernel)
     const double h = 0.7, e = 1e-6;
     for (double r = 0.01; r < 2.0 * h; r += 0.013) {
       const double fd = (sph_wendland_w(r + e, h) - sph_wendland_w(r - e, h)) / (2 * e);
-      ck_assert_msg(fabs(fd - sph_wendland_f(r, h) * r) < 1e-6 * sph_wendland_sigma(h), "r = %g: F r %g vs FD %g", r, sph_wendland_f(r, h) * r, fd);
+      ck_assert_msg(fabs(fd - sph_wendland_f(r, h) * r) < 1e-6 * sph_wendland_sigma(h), "r = %g: F r %g vs FD %g", r,
+                    sph_wendland_f(r, h) * r, fd);
     }
-    ck_assert(sph_wendland_w(2 * h, h) == 0.0 && sph_wendland_f(2 * h, h) == 0.0 && sph_wendland_w(2 * h * (1 - 1e-9), h) > 0);
-    ck_assert(sph_kern_w(SPH_KERNEL_WENDLAND, 0.3, h) == sph_wendland_w(0.3, h) && sph_kern_f(SPH_KERNEL_CUBIC, 0.3, h) == sph_kernel_f(0.3, h));
+    ck_assert(sph_wendland_w(2 * h, h) == 0.0 && sph_wendland_f(2 * h, h) == 0.0 &&
+              sph_wendland_w(2 * h * (1 - 1e-9), h) > 0);
+    ck_assert(sph_kern_w(SPH_KERNEL_WENDLAND, 0.3, h) == sph_wendland_w(0.3, h) &&
+              sph_kern_f(SPH_KERNEL_CUBIC, 0.3, h) == sph_kernel_f(0.3, h));
   }
   for (double h = 0.001; h < 2.0; h *= 1.37) {
     double kf[6];
     sph_kernel_f_consts(SPH_KERNEL_WENDLAND, h, kf);
     for (double r = 1e-3 * h; r < 2.2 * h; r += 0.0137 * h)
-      ck_assert_msg(fabs(sph_kernel_f_r2(r * r, kf) - sph_wendland_f(r, h)) <= 1e-13 * fabs(sph_wendland_f(0.0, h)), "Wendland F at h = %g, r = %g", h, r);
+      ck_assert_msg(fabs(sph_kernel_f_r2(r * r, kf) - sph_wendland_f(r, h)) <= 1e-13 * fabs(sph_wendland_f(0.0, h)),
+                    "Wendland F at h = %g, r = %g", h, r);
   }
-  ck_assert(sph_kernel_wall_share(SPH_KERNEL_WENDLAND, 2.0, 4) == 1.0 && sph_kernel_wall_share(SPH_KERNEL_WENDLAND, 2.0, 2) > 0.97);
+  ck_assert(sph_kernel_wall_share(SPH_KERNEL_WENDLAND, 2.0, 4) == 1.0 &&
+            sph_kernel_wall_share(SPH_KERNEL_WENDLAND, 2.0, 2) > 0.97);
 }
 END_TEST
 
@@ -157,18 +170,20 @@ static void ShiftSums(int jtop, double ex, double ey, double s[SPH_SHIFT_SUMS])
 
 /* Shifting moves a displaced particle back towards its lattice site inside the fluid, leaves an even lattice and a
    lone particle alone, and at a free surface moves it only along the surface; inside the fluid the gradients
-   that carry its values are those of the linear field to 5 % raw, exactly once corrected by M^-1; the pair form gives j what a one-sided call from j
-   gives. */
+   that carry its values are those of the linear field to 5 % raw, exactly once corrected by M^-1; the pair form gives j
+   what a one-sided call from j gives. */
 START_TEST(shift_displacement)
 {
   double s[SPH_SHIFT_SUMS], dr[2], n[2];
   ShiftSums(6, 0, 0, s); /* an even lattice */
   sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
   ck_assert_msg(fabs(dr[0]) < 1e-14 && fabs(dr[1]) < 1e-14, "even lattice: dr (%g, %g)", dr[0], dr[1]);
-  ck_assert_msg(fabs(sph_shift_surface(s, n) - 1.0) < 0.02, "inside the fluid the smallest eigenvalue is 1: %g", sph_shift_surface(s, n));
+  ck_assert_msg(fabs(sph_shift_surface(s, n) - 1.0) < 0.02, "inside the fluid the smallest eigenvalue is 1: %g",
+                sph_shift_surface(s, n));
   ShiftSums(6, 0.2, 0.1, s); /* displaced inside the fluid */
   sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
-  ck_assert_msg(dr[0] * 0.2 + dr[1] * 0.1 < 0 && dr[0] < 0 && dr[1] < 0, "inside: dr (%g, %g) must point back to the site", dr[0], dr[1]);
+  ck_assert_msg(dr[0] * 0.2 + dr[1] * 0.1 < 0 && dr[0] < 0 && dr[1] < 0,
+                "inside: dr (%g, %g) must point back to the site", dr[0], dr[1]);
   {
     double dr2[2];
     sph_shift_displacement(4.0, 1.3, 1.0, 0.01, s, 0.75, dr2); /* linear in A |v| dt */
@@ -177,18 +192,24 @@ START_TEST(shift_displacement)
   {
     const double want[6] = {0.3, -0.2, 0.1, 0.5, 2, -3};
     double       vx = 1, vy = 2, rho = 1000, d[2] = {0.01, -0.02};
-    for (int k = 0; k < 6; k++) ck_assert_msg(fabs(s[5 + k] - want[k]) < 0.05 * fabs(want[k]), "gradient %d: %g, not %g", k, s[5 + k], want[k]);
+    for (int k = 0; k < 6; k++)
+      ck_assert_msg(fabs(s[5 + k] - want[k]) < 0.05 * fabs(want[k]), "gradient %d: %g, not %g", k, s[5 + k], want[k]);
     sph_shift_carry(s, d, &vx, &vy, &rho);
-    ck_assert_msg(fabs(vx - (1 + 0.003 + 0.004)) < 1e-12 && fabs(vy - (2 + 0.001 - 0.01)) < 1e-12 && fabs(rho - (1000 + 0.02 + 0.06)) < 1e-10, "carried (%g, %g, %g)", vx, vy, rho);
+    ck_assert_msg(fabs(vx - (1 + 0.003 + 0.004)) < 1e-12 && fabs(vy - (2 + 0.001 - 0.01)) < 1e-12 &&
+                      fabs(rho - (1000 + 0.02 + 0.06)) < 1e-10,
+                  "carried (%g, %g, %g)", vx, vy, rho);
   }
   ShiftSums(0, 0.2, 0, s); /* on a flat free surface (row 0 the top), displaced along it */
   {
     const double lam = sph_shift_surface(s, n);
-    ck_assert_msg(lam > 0.35 && lam < 0.65 && fabs(n[1]) > 0.99, "flat surface: eigenvalue %g (about 1/2), normal (%g, %g)", lam, n[0], n[1]);
+    ck_assert_msg(lam > 0.35 && lam < 0.65 && fabs(n[1]) > 0.99,
+                  "flat surface: eigenvalue %g (about 1/2), normal (%g, %g)", lam, n[0], n[1]);
   }
   ck_assert_msg(fabs(s[1]) > 5 * fabs(s[0]), "the raw gradient points into the water: (%g, %g)", s[0], s[1]);
   sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
-  ck_assert_msg(dr[0] < 0 && fabs(dr[0] * n[0] + dr[1] * n[1]) < 1e-12 * fabs(dr[0]) && fabs(dr[1]) < 0.05 * fabs(dr[0]), "surface: dr (%g, %g) must be along the surface, back to the site", dr[0], dr[1]);
+  ck_assert_msg(dr[0] < 0 && fabs(dr[0] * n[0] + dr[1] * n[1]) < 1e-12 * fabs(dr[0]) &&
+                    fabs(dr[1]) < 0.05 * fabs(dr[0]),
+                "surface: dr (%g, %g) must be along the surface, back to the site", dr[0], dr[1]);
   ShiftSums(-1, 0.0, 0.3, s); /* a particle 1.3 spacings above the water: under 0.2, a splash */
   sph_shift_displacement(2.0, 1.3, 1.0, 0.01, s, 0.75, dr);
   ck_assert_msg(sph_shift_surface(s, n) < 0.45, "above the surface: eigenvalue %g", sph_shift_surface(s, n));
@@ -197,10 +218,12 @@ START_TEST(shift_displacement)
   ck_assert(dr[0] == 0 && dr[1] == 0);
   {
     double       si[SPH_SHIFT_SUMS] = {0}, sj[SPH_SHIFT_SUMS] = {0}, ti[SPH_SHIFT_SUMS] = {0}, tj[SPH_SHIFT_SUMS] = {0};
-    const double dx = 0.7, dy = -0.4, F = sph_kernel_f(sqrt(dx * dx + dy * dy), 1.3), fi[3] = {0.1, -0.2, 1001}, fj[3] = {-0.3, 0.05, 998};
+    const double dx = 0.7, dy = -0.4, F = sph_kernel_f(sqrt(dx * dx + dy * dy), 1.3), fi[3] = {0.1, -0.2, 1001},
+                 fj[3] = {-0.3, 0.05, 998};
     sph_iact_shift(F, dx, dy, 0.9, 1.1, 1, fi, fj, si, sj);
     sph_iact_shift(F, -dx, -dy, 1.1, 0.9, 1, fj, fi, tj, ti);
-    for (int k = 0; k < SPH_SHIFT_SUMS; k++) ck_assert_msg(fabs(sj[k] - tj[k]) < 1e-12 && fabs(si[k] - ti[k]) < 1e-12, "pair form, entry %d", k);
+    for (int k = 0; k < SPH_SHIFT_SUMS; k++)
+      ck_assert_msg(fabs(sj[k] - tj[k]) < 1e-12 && fabs(si[k] - ti[k]) < 1e-12, "pair form, entry %d", k);
   }
 }
 END_TEST
@@ -220,23 +243,27 @@ START_TEST(eos_round_trip_and_sound_speed)
   ck_assert(fabs(sph_eos_sound_speed(rho0, rho0, B, gamma) - sqrt(200 * g * H)) < 1e-9);
   {
     const double rho = 1013, e = 1e-4;
-    const double dpdrho = (sph_eos_pressure(rho + e, rho0, B, gamma) - sph_eos_pressure(rho - e, rho0, B, gamma)) / (2 * e);
+    const double dpdrho =
+        (sph_eos_pressure(rho + e, rho0, B, gamma) - sph_eos_pressure(rho - e, rho0, B, gamma)) / (2 * e);
     ck_assert(fabs(sqrt(dpdrho) - sph_eos_sound_speed(rho, rho0, B, gamma)) < 1e-6 * sqrt(dpdrho));
   }
 }
 END_TEST
 
 /* dv/dt = -gamma v + F(t), F = cos t, v(0) = 1: exact v = C e^{-gamma t} + (gamma cos t + sin t)/(1 + gamma^2). */
-static double Exact(double gamma, double t) { return (1.0 - gamma / (1 + gamma * gamma)) * exp(-gamma * t) + (gamma * cos(t) + sin(t)) / (1 + gamma * gamma); }
+static double Exact(double gamma, double t)
+{
+  return (1.0 - gamma / (1 + gamma * gamma)) * exp(-gamma * t) + (gamma * cos(t) + sin(t)) / (1 + gamma * gamma);
+}
 
 static double Integrate(double gamma, double T, int n)
 {
   const double dt = T / n;
-  double       v  = 1.0, t = 0.0;
+  double       v = 1.0, t = 0.0;
   for (int k = 0; k < n; k++) {
     /* F depends on t only, so the predictor (eq. 8) does not feed the corrector here; see the nonlinear case */
     const double vc = sph_pc_half(v, cos(t + 0.5 * dt), gamma, dt); /* corrector, eq. 9 with F^{n+1/2} */
-    v               = sph_pc_final(vc, v);                        /* eq. 10 */
+    v               = sph_pc_final(vc, v);                          /* eq. 10 */
     t += dt;
   }
   return v;
@@ -260,12 +287,16 @@ START_TEST(predictor_corrector_second_order)
   const double gammas[] = {0.0, 0.5, 3.0}, T = 2.0;
   for (int gi = 0; gi < 3; gi++) {
     const double g  = gammas[gi];
-    const double e1 = fabs(Integrate(g, T, 50) - Exact(g, T)), e2 = fabs(Integrate(g, T, 100) - Exact(g, T)), e3 = fabs(Integrate(g, T, 200) - Exact(g, T));
+    const double e1 = fabs(Integrate(g, T, 50) - Exact(g, T)), e2 = fabs(Integrate(g, T, 100) - Exact(g, T)),
+                 e3 = fabs(Integrate(g, T, 200) - Exact(g, T));
     ck_assert_msg(e3 < 1e-4, "gamma %g: error %g at 200 steps", g, e3);
-    ck_assert_msg(log2(e1 / e2) > 1.8 && log2(e2 / e3) > 1.8, "gamma %g: orders %g %g", g, log2(e1 / e2), log2(e2 / e3));
+    ck_assert_msg(log2(e1 / e2) > 1.8 && log2(e2 / e3) > 1.8, "gamma %g: orders %g %g", g, log2(e1 / e2),
+                  log2(e2 / e3));
   }
   {
-    const double e1 = fabs(IntegrateNonlinear(T, 50) - 1 / (1 + T)), e2 = fabs(IntegrateNonlinear(T, 100) - 1 / (1 + T)), e3 = fabs(IntegrateNonlinear(T, 200) - 1 / (1 + T));
+    const double e1 = fabs(IntegrateNonlinear(T, 50) - 1 / (1 + T)),
+                 e2 = fabs(IntegrateNonlinear(T, 100) - 1 / (1 + T)),
+                 e3 = fabs(IntegrateNonlinear(T, 200) - 1 / (1 + T));
     ck_assert_msg(log2(e1 / e2) > 1.8 && log2(e2 / e3) > 1.8, "nonlinear: orders %g %g", log2(e1 / e2), log2(e2 / e3));
   }
 }
@@ -287,7 +318,8 @@ START_TEST(damping_zone_profile)
   for (int k = 0; k < 1000; k++) f *= sph_damping_factor(&z, 3.5, dt); /* one second at s = 1/2 */
   ck_assert_double_eq_tol(f, exp(-2.5), 1e-12);
   /* damping grows monotonically into the zone (a reversed or constant profile fails here) */
-  for (double x = 3.05; x < 4.0; x += 0.1) ck_assert(sph_damping_factor(&z, x + 0.1, dt) < sph_damping_factor(&z, x, dt));
+  for (double x = 3.05; x < 4.0; x += 0.1)
+    ck_assert(sph_damping_factor(&z, x + 0.1, dt) < sph_damping_factor(&z, x, dt));
 }
 END_TEST
 
@@ -295,23 +327,25 @@ END_TEST
    particle passes. */
 START_TEST(health_classification)
 {
-  const SPHHealthLimits open = {{-0.1, -0.1}, {1.1, 0.8}, 0.5, 1, 1000.0, 0.1}, closed = {{-0.1, -0.1}, {1.1, 0.8}, 0.5, 0, 1000.0, 0.1};
-  const double          x[2] = {0.5, 0.2}, v[2] = {0.3, -0.1}, nan_x[2] = {NAN, 0.2}, inf_v[2] = {INFINITY, 0};
-  const double          above[2] = {1.2, 0.6}, below[2] = {0.5, -0.2}, side_low[2] = {-0.2, 0.3};
+  const SPHHealthLimits open   = {{-0.1, -0.1}, {1.1, 0.8}, 0.5, 1, 1000.0, 0.1},
+                        closed = {{-0.1, -0.1}, {1.1, 0.8}, 0.5, 0, 1000.0, 0.1};
+  const double x[2] = {0.5, 0.2}, v[2] = {0.3, -0.1}, nan_x[2] = {NAN, 0.2}, inf_v[2] = {INFINITY, 0};
+  const double above[2] = {1.2, 0.6}, below[2] = {0.5, -0.2}, side_low[2] = {-0.2, 0.3};
 
   ck_assert_int_eq(sph_health(&open, x, v, 1005.0, 1, 0, 0), SPH_HEALTHY);
   ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 1, 0, 0), SPH_FAULT_NONFINITE);
   ck_assert_int_eq(sph_health(&open, x, inf_v, 1000.0, 1, 0, 0), SPH_FAULT_NONFINITE);
-  ck_assert_int_eq(sph_health(&open, x, v, NAN, 0, 0, 0), SPH_FAULT_NONFINITE);  /* boundaries: density only */
+  ck_assert_int_eq(sph_health(&open, x, v, NAN, 0, 0, 0), SPH_FAULT_NONFINITE); /* boundaries: density only */
   ck_assert_int_eq(sph_health(&open, nan_x, v, 1000.0, 0, 0, 0), SPH_HEALTHY);
   ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 0, 0), SPH_FAULT_DENSITY);
-  ck_assert_int_eq(sph_health(&open, x, v, 850.0, 1, 0, 0), SPH_FAULT_DENSITY);   /* stretched too */
-  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 0, 0, 0), SPH_HEALTHY);        /* not for boundaries */
-  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 1, 0), SPH_FAULT_LEAK);     /* a leak outranks density */
-  ck_assert_int_eq(sph_health(&open, above, v, 1000.0, 1, 0, 0), SPH_LEFT_TOP);   /* over the wall of an open tank */
+  ck_assert_int_eq(sph_health(&open, x, v, 850.0, 1, 0, 0), SPH_FAULT_DENSITY); /* stretched too */
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 0, 0, 0), SPH_HEALTHY);      /* not for boundaries */
+  ck_assert_int_eq(sph_health(&open, x, v, 1150.0, 1, 1, 0), SPH_FAULT_LEAK);   /* a leak outranks density */
+  ck_assert_int_eq(sph_health(&open, above, v, 1000.0, 1, 0, 0), SPH_LEFT_TOP); /* over the wall of an open tank */
   ck_assert_int_eq(sph_health(&closed, above, v, 1000.0, 1, 0, 0), SPH_FAULT_OUTSIDE);
   ck_assert_int_eq(sph_health(&open, below, v, 1000.0, 1, 1, 0), SPH_FAULT_OUTSIDE); /* through the bed */
-  ck_assert_int_eq(sph_health(&open, side_low, v, 1000.0, 1, 1, 0), SPH_FAULT_OUTSIDE); /* through a wall, below its top */
+  ck_assert_int_eq(sph_health(&open, side_low, v, 1000.0, 1, 1, 0),
+                   SPH_FAULT_OUTSIDE); /* through a wall, below its top */
   /* a "leak" of a particle that began the step above the walls: a splash over a wall of an open tank, removed; in a
      closed tank, or from below the walls' top, a fault */
   ck_assert_int_eq(sph_health(&open, x, v, 1000.0, 1, 1, 1), SPH_LEFT_TOP);

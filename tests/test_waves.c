@@ -12,7 +12,7 @@
 #include "sph_kernel.h"
 
 #ifndef SPH_TEST_DATA
-#error "SPH_TEST_DATA (the tests/data folder) must be defined by the build"
+#  error "SPH_TEST_DATA (the tests/data folder) must be defined by the build"
 #endif
 
 #define MAX_ROWS 512
@@ -28,8 +28,8 @@ static int ReadCSV(const char *name, int ncol, double rows[][8])
   fp = fopen(path, "r");
   ck_assert_msg(fp != NULL, "cannot open %s", path);
   while (fgets(line, sizeof line, fp)) {
-    char  *p = line, *end;
-    int    c;
+    char *p = line, *end;
+    int   c;
     if (line[0] == '#' || !(line[0] == '-' || line[0] == '.' || (line[0] >= '0' && line[0] <= '9'))) continue;
     for (c = 0; c < ncol; c++) {
       rows[n][c] = strtod(p, &end);
@@ -64,7 +64,8 @@ END_TEST
 START_TEST(biesel_flap_hinge_limits)
 {
   for (double kd = 0.05; kd <= 6.0; kd *= 1.3) {
-    const double p = sph_biesel_piston(kd), f0 = sph_biesel_flap(kd, 0.0), fdeep = sph_biesel_flap(kd, -1e6), fhigh = sph_biesel_flap(kd, 0.5);
+    const double p = sph_biesel_piston(kd), f0 = sph_biesel_flap(kd, 0.0), fdeep = sph_biesel_flap(kd, -1e6),
+                 fhigh = sph_biesel_flap(kd, 0.5);
     ck_assert_msg(fabs(fdeep - p) < 1e-5 * p, "kd = %g: flap(l/d = -1e6) %.9f vs piston %.9f", kd, fdeep, p);
     ck_assert_msg(fhigh > 0 && fhigh < f0, "kd = %g: flap(l/d = 0.5) %.6f not in (0, flap(0) = %.6f)", kd, fhigh, f0);
     ck_assert_msg(f0 < p, "kd = %g: bed flap %.6f not below piston %.6f", kd, f0, p);
@@ -92,17 +93,21 @@ static double GoringPhase(double H, double d, double g)
 START_TEST(goring_against_reference)
 {
   static double r[MAX_ROWS][8];
-  const int     n = ReadCSV("goring_1978_piston_solitary_computed.csv", 4, r);
+  const int     n        = ReadCSV("goring_1978_piston_solitary_computed.csv", 4, r);
   const double  kl_table = acosh(1.0 / sqrt(0.002));
-  int           n0 = 0;
+  int           n0       = 0;
   ck_assert_msg(n == 164, "expected 164 rows in the Goring table, read %d", n);
   for (int i = 0; i < n; i++) {
-    const double H = r[i][0], kl = GoringPhase(H, 1.0, 1.0), shift = (kl - kl_table) / (sph_solitary_k(H, 1.0) * sph_solitary_c(H, 1.0, 1.0));
-    double       X, V;
+    const double H = r[i][0], kl = GoringPhase(H, 1.0, 1.0),
+                 shift = (kl - kl_table) / (sph_solitary_k(H, 1.0) * sph_solitary_c(H, 1.0, 1.0));
+    double X, V;
     ck_assert_msg(fabs(kl - 3.8) < 1e-4, "H/d = %g: start phase k lambda = %.8f, documented 3.8", H, kl);
     sph_stroke_goring(H, 1.0, 1.0, r[i][1] + (r[i][1] > 0 ? shift : 0.0), &X, &V);
     ck_assert_msg(fabs(X - r[i][2]) < 1e-5, "H/d = %g t = %g: X %.7f, table %.6f", r[i][0], r[i][1], X, r[i][2]);
-    if (r[i][1] == 0.0) { n0++; continue; }
+    if (r[i][1] == 0.0) {
+      n0++;
+      continue;
+    }
     ck_assert_msg(fabs(V - r[i][3]) < 1e-5, "H/d = %g t = %g: V %.7f, table %.6f", r[i][0], r[i][1], V, r[i][3]);
   }
   ck_assert_int_eq(n0, 4);
@@ -137,7 +142,8 @@ START_TEST(goring_stroke)
       ck_assert_msg(fabs(S - sqrt(16.0 * H * d / 3.0)) < 1e-12 * S, "H = %g d = %g: stroke %.12g", H, d, S);
       /* the law starts at tanh(-k lambda), not -1, so it ends at S (1 + tanh 3.8)/2, 5e-4 S short of S */
       sph_stroke_goring(H, d, g, 40.0 / (k * c), &X, &V);
-      ck_assert_msg(fabs(X - 0.5 * S * (1 + tanh(3.8))) < 1e-6 * S && V >= 0 && V < 1e-6 * c, "H = %g d = %g: X(inf) %.9g vs S %.9g, V %g", H, d, X, S, V);
+      ck_assert_msg(fabs(X - 0.5 * S * (1 + tanh(3.8))) < 1e-6 * S && V >= 0 && V < 1e-6 * c,
+                    "H = %g d = %g: X(inf) %.9g vs S %.9g, V %g", H, d, X, S, V);
     }
 }
 END_TEST
@@ -181,7 +187,7 @@ START_TEST(stroke_periodic)
     if (t < tr) ck_assert_msg(fabs(X) < 0.5 * S, "t = %g inside the ramp: |X| = %g >= S/2", t, fabs(X));
   }
   {
-    const int N = 20000;
+    const int N    = 20000;
     double    xmax = -1, xmin = 1, first = 0, last = 0;
     for (int i = 0; i < N; i++) {
       const double t = tr + 0.3 + T * i / N;
@@ -189,14 +195,16 @@ START_TEST(stroke_periodic)
       if (X > xmax) xmax = X;
       if (X < xmin) xmin = X;
     }
-    ck_assert_msg(fabs(xmax - 0.5 * S) < 1e-6 * S && fabs(xmin + 0.5 * S) < 1e-6 * S, "after the ramp: max %.9g min %.9g, S/2 = %g", xmax, xmin, 0.5 * S);
+    ck_assert_msg(fabs(xmax - 0.5 * S) < 1e-6 * S && fabs(xmin + 0.5 * S) < 1e-6 * S,
+                  "after the ramp: max %.9g min %.9g, S/2 = %g", xmax, xmin, 0.5 * S);
     for (int i = 0; i < N; i++) {
       sph_stroke_periodic(S, T, tr, T * i / N, &X, &V);
       if (fabs(X) > first) first = fabs(X);
       sph_stroke_periodic(S, T, tr, tr - T + T * i / N, &X, &V);
       if (fabs(X) > last) last = fabs(X);
     }
-    ck_assert_msg(first < 0.5 * last && last < 0.5 * S, "ramp envelope: first period %g, last period %g, S/2 %g", first, last, 0.5 * S);
+    ck_assert_msg(first < 0.5 * last && last < 0.5 * S, "ramp envelope: first period %g, last period %g, S/2 %g", first,
+                  last, 0.5 * S);
   }
   sph_stroke_periodic(S, T, 0.0, 0.25 * T, &X, &V);
   ck_assert_msg(fabs(X - 0.5 * S) < 1e-12 && fabs(V) < 1e-12, "tr = 0 at T/4: X %g V %g", X, V);
@@ -215,7 +223,8 @@ START_TEST(stroke_accelerations)
     const double A = sph_stroke_periodic_accel(S, T, tr, t);
     sph_stroke_periodic(S, T, tr, t + e, &X, &Vp);
     sph_stroke_periodic(S, T, tr, t - e, &X, &Vm);
-    ck_assert_msg(fabs((Vp - Vm) / (2 * e) - A) < 1e-5 * 0.5 * S * w * w, "periodic t = %g: A %.10g vs FD %.10g", t, A, (Vp - Vm) / (2 * e));
+    ck_assert_msg(fabs((Vp - Vm) / (2 * e) - A) < 1e-5 * 0.5 * S * w * w, "periodic t = %g: A %.10g vs FD %.10g", t, A,
+                  (Vp - Vm) / (2 * e));
   }
   ck_assert(sph_stroke_periodic_accel(S, T, tr, -1.0) == 0.0);
   {
@@ -225,7 +234,8 @@ START_TEST(stroke_accelerations)
       const double A = sph_stroke_goring_accel(H, d, g, t);
       sph_stroke_goring(H, d, g, t + e, &X, &Vp);
       sph_stroke_goring(H, d, g, t - e, &X, &Vm);
-      ck_assert_msg(fabs((Vp - Vm) / (2 * e) - A) < 1e-5 * amax, "Goring t = %g: A %.10g vs FD %.10g", t, A, (Vp - Vm) / (2 * e));
+      ck_assert_msg(fabs((Vp - Vm) / (2 * e) - A) < 1e-5 * amax, "Goring t = %g: A %.10g vs FD %.10g", t, A,
+                    (Vp - Vm) / (2 * e));
       worst = fmax(worst, fabs(A));
     }
     ck_assert_msg(worst > 0.1 * amax, "Goring's stroke hardly accelerates: %g", worst);
@@ -247,8 +257,10 @@ START_TEST(dispersion_relation)
     ck_assert_msg(fabs(k - kt) < 1e-11 * kt, "kd = %g: k %.15g vs %.15g", kd, k, kt);
   }
   {
-    const double kd = 0.02, omega = sqrt(g * (kd / d) * tanh(kd)), k = sph_dispersion_k(omega, d, g), ks = omega / sqrt(g * d);
-    ck_assert_msg(k > ks && (k - ks) / ks < kd * kd / 6 * 1.01 && (k - ks) / ks > kd * kd / 6 * 0.99, "shallow: k %.12g vs omega/sqrt(gd) %.12g", k, ks);
+    const double kd = 0.02, omega = sqrt(g * (kd / d) * tanh(kd)), k = sph_dispersion_k(omega, d, g),
+                 ks = omega / sqrt(g * d);
+    ck_assert_msg(k > ks && (k - ks) / ks < kd * kd / 6 * 1.01 && (k - ks) / ks > kd * kd / 6 * 0.99,
+                  "shallow: k %.12g vs omega/sqrt(gd) %.12g", k, ks);
   }
   {
     const double omega = sqrt(g * 12.0 / d), k = sph_dispersion_k(omega, d, g);
@@ -267,10 +279,12 @@ START_TEST(solitary_profile)
   ck_assert(fabs(k - sqrt(3 * H / (4 * d * d * d))) < 1e-15 * k);
   ck_assert(fabs(sph_solitary_c(H, d, 9.81) - sqrt(9.81 * (d + H))) < 1e-14);
   for (double x = -8 / k; x < 8 / k; x += 0.093 / k) {
-    const double eta = sph_solitary_eta(H, d, x), fd = (sph_solitary_eta(H, d, x + e) - sph_solitary_eta(H, d, x - e)) / (2 * e);
+    const double eta = sph_solitary_eta(H, d, x),
+                 fd  = (sph_solitary_eta(H, d, x + e) - sph_solitary_eta(H, d, x - e)) / (2 * e);
     ck_assert_msg(eta > 0 && eta < H, "x = %g: eta %g not in (0, H)", x, eta);
     ck_assert(fabs(eta - sph_solitary_eta(H, d, -x)) < 1e-15);
-    ck_assert_msg(fabs(fd - sph_solitary_deta(H, d, x)) < 1e-7 * H * k, "x = %g: deta %g vs FD %g", x, sph_solitary_deta(H, d, x), fd);
+    ck_assert_msg(fabs(fd - sph_solitary_deta(H, d, x)) < 1e-7 * H * k, "x = %g: deta %g vs FD %g", x,
+                  sph_solitary_deta(H, d, x), fd);
   }
   ck_assert(sph_solitary_eta(H, d, 20 / k) < 1e-15 * H * 1e3);
 }
@@ -314,7 +328,8 @@ START_TEST(solitary_velocity)
       sph_solitary_velocity(H, d, g, x + e, y, &up, &wd);
       sph_solitary_velocity(H, d, g, x - e, y, &um, &wd);
       ck_assert_msg(fabs(u - c * eta / (d + eta)) < 1e-14 * c, "x = %g y = %g: u %g", x, y, u);
-      ck_assert_msg(fabs(w + y * (up - um) / (2 * e)) < 1e-7 * c * k * d, "x = %g y = %g: w %g vs -y du/dx %g", x, y, w, -y * (up - um) / (2 * e));
+      ck_assert_msg(fabs(w + y * (up - um) / (2 * e)) < 1e-7 * c * k * d, "x = %g y = %g: w %g vs -y du/dx %g", x, y, w,
+                    -y * (up - um) / (2 * e));
       if (y == 0.0) ck_assert(w == 0.0);
     }
   {
@@ -344,7 +359,8 @@ START_TEST(solitary_velocity_linear)
       sph_solitary_velocity_linear(H, d, g, x, y + 1e-6 * d, &dum, &wp);
       sph_solitary_velocity_linear(H, d, g, x, y - 1e-6 * d, &dum, &wm);
       ck_assert_msg(fabs(u - c * sph_solitary_eta(H, d, x) / d) < 1e-14 * c, "x = %g: u %g", x, u);
-      ck_assert_msg(fabs((up - um) / (2 * e) + (wp - wm) / (2e-6 * d)) < 1e-6 * c * k, "x = %g y = %g: div %g", x, y, (up - um) / (2 * e) + (wp - wm) / (2e-6 * d));
+      ck_assert_msg(fabs((up - um) / (2 * e) + (wp - wm) / (2e-6 * d)) < 1e-6 * c * k, "x = %g y = %g: div %g", x, y,
+                    (up - um) / (2 * e) + (wp - wm) / (2e-6 * d));
     }
   {
     double ul, uf, w;
@@ -359,9 +375,9 @@ END_TEST
 
 static SPHPolygon Square(int ccw)
 {
-  SPHPolygon   P  = {0};
+  SPHPolygon   P     = {0};
   const double xs[4] = {0, 1, 1, 0}, ys[4] = {0, 0, 1, 1};
-  P.n               = 4;
+  P.n = 4;
   for (int k = 0; k < 4; k++) {
     P.x[k] = ccw ? xs[k] : xs[3 - k];
     P.y[k] = ccw ? ys[k] : ys[3 - k];
@@ -375,7 +391,8 @@ START_TEST(geometry_square)
 {
   for (int ccw = 0; ccw < 2; ccw++) {
     const SPHPolygon P = Square(ccw);
-    ck_assert_msg(fabs(sph_polygon_area2(&P) - (ccw ? 2.0 : -2.0)) < 1e-15, "ccw = %d: area2 %g", ccw, sph_polygon_area2(&P));
+    ck_assert_msg(fabs(sph_polygon_area2(&P) - (ccw ? 2.0 : -2.0)) < 1e-15, "ccw = %d: area2 %g", ccw,
+                  sph_polygon_area2(&P));
     ck_assert(sph_polygon_contains(&P, 0.5, 0.5));
     ck_assert(sph_polygon_contains(&P, 0.01, 0.37) && sph_polygon_contains(&P, 0.99, 0.63));
     ck_assert(!sph_polygon_contains(&P, 1.5, 0.5) && !sph_polygon_contains(&P, -0.5, 0.5));
@@ -394,15 +411,16 @@ START_TEST(geometry_signed_distance)
   ck_assert(fabs(sph_segment_distance(0, 0, 2, 0, 5, -4) - 5.0) < 1e-15);
   ck_assert(fabs(sph_segment_distance(1, 1, 1, 1, 4, 5) - 5.0) < 1e-15);
   for (int ccw = 0; ccw < 2; ccw++) {
-    const SPHPolygon P      = Square(ccw);
+    const SPHPolygon P       = Square(ccw);
     const double     pt[][3] = {
-      {0.5, 0.5, -0.5}, {0.25, 0.5, -0.25}, {0.5, 0.9, -0.1}, /* inside: nearest side */
-      {2.0, 0.5, 1.0},  {0.5, -0.3, 0.3},                     /* outside, facing a side */
-      {2.0, 2.0, M_SQRT2}, {-0.3, -0.4, 0.5}, {1.6, -0.8, 1.0} /* outside, nearest vertex */
+            {0.5, 0.5, -0.5},    {0.25, 0.5, -0.25}, {0.5, 0.9, -0.1}, /* inside: nearest side */
+            {2.0, 0.5, 1.0},     {0.5, -0.3, 0.3},                     /* outside, facing a side */
+            {2.0, 2.0, M_SQRT2}, {-0.3, -0.4, 0.5},  {1.6, -0.8, 1.0}  /* outside, nearest vertex */
     };
     for (unsigned i = 0; i < sizeof pt / sizeof pt[0]; i++) {
       const double s = sph_polygon_signed_distance(&P, pt[i][0], pt[i][1]);
-      ck_assert_msg(fabs(s - pt[i][2]) < 1e-14, "ccw = %d (%g, %g): signed distance %.15g, expected %.15g", ccw, pt[i][0], pt[i][1], s, pt[i][2]);
+      ck_assert_msg(fabs(s - pt[i][2]) < 1e-14, "ccw = %d (%g, %g): signed distance %.15g, expected %.15g", ccw,
+                    pt[i][0], pt[i][1], s, pt[i][2]);
     }
   }
 }
@@ -412,16 +430,18 @@ END_TEST
    notch the distance is to the inner sides, and inside near the reflex corner it is to that vertex. */
 START_TEST(geometry_l_shape)
 {
-  SPHPolygon   P      = {0};
+  SPHPolygon   P     = {0};
   const double xs[6] = {0, 2, 2, 1, 1, 0}, ys[6] = {0, 0, 1, 1, 2, 2};
-  P.n                 = 6;
+  P.n = 6;
   for (int k = 0; k < 6; k++) {
     P.x[k] = xs[k];
     P.y[k] = ys[k];
   }
   ck_assert(fabs(sph_polygon_area2(&P) - 6.0) < 1e-15);
-  ck_assert(sph_polygon_contains(&P, 0.5, 0.5) && sph_polygon_contains(&P, 1.5, 0.5) && sph_polygon_contains(&P, 0.5, 1.5));
-  ck_assert(!sph_polygon_contains(&P, 1.5, 1.5) && !sph_polygon_contains(&P, 1.05, 1.95) && !sph_polygon_contains(&P, 1.95, 1.05));
+  ck_assert(sph_polygon_contains(&P, 0.5, 0.5) && sph_polygon_contains(&P, 1.5, 0.5) &&
+            sph_polygon_contains(&P, 0.5, 1.5));
+  ck_assert(!sph_polygon_contains(&P, 1.5, 1.5) && !sph_polygon_contains(&P, 1.05, 1.95) &&
+            !sph_polygon_contains(&P, 1.95, 1.05));
   ck_assert(!sph_polygon_contains(&P, 2.5, 0.5) && !sph_polygon_contains(&P, 0.5, 2.5));
   ck_assert(fabs(sph_polygon_signed_distance(&P, 1.5, 1.5) - 0.5) < 1e-14);
   ck_assert(fabs(sph_polygon_signed_distance(&P, 1.2, 1.7) - 0.2) < 1e-14);
@@ -439,8 +459,17 @@ typedef double (*DensityFn)(double x, double y);
 static const double RHO0 = 1000.0, HH = 1.3, ETA2 = 0.01 * 1.3 * 1.3, HYD_A = 0.01;
 
 static double Bump(double x, double y) { return RHO0 * (1.0 + 0.01 * exp(-(x * x + y * y) / 4.0)); }
-static double Uniform(double x, double y) { (void)x; (void)y; return RHO0; }
-static double Hydrostatic(double x, double y) { (void)x; return RHO0 * (1.0 + HYD_A * (-y)); }
+static double Uniform(double x, double y)
+{
+  (void)x;
+  (void)y;
+  return RHO0;
+}
+static double Hydrostatic(double x, double y)
+{
+  (void)x;
+  return RHO0 * (1.0 + HYD_A * (-y));
+}
 static double Paraboloid(double x, double y) { return RHO0 * (1.0 + 1e-4 * (x * x + y * y)); } /* Laplacian 4e-4 rho0 */
 
 /* Diffusion rate of particle (xi, yi) summed over the lattice points (x, y) in [x0, x1] x [y0, y1] within 2h,
@@ -453,7 +482,8 @@ static double Rate(DensityFn rho, int xi, int yi, int x0, int x1, int y0, int y1
     for (int y = y0; y <= y1; y++) {
       const double r2 = (double)((x - xi) * (x - xi) + (y - yi) * (y - yi)), r = sqrt(r2);
       if (r2 == 0 || r >= 2 * HH) continue;
-      s += sph_diffusion_rate(1.0, ri, rho(x, y), 1.0, hydro ? HYD_A * RHO0 * (yi - y) : 0.0, sph_kernel_f(r, HH), r2, ETA2);
+      s += sph_diffusion_rate(1.0, ri, rho(x, y), 1.0, hydro ? HYD_A * RHO0 * (yi - y) : 0.0, sph_kernel_f(r, HH), r2,
+                              ETA2);
     }
   return s;
 }
@@ -468,8 +498,10 @@ static SPHPolygon Rect(double x0, double y0, double x1, double y1, int ccw)
 {
   SPHPolygon P = {4, {x0, x1, x1, x0}, {y0, y0, y1, y1}, {1, 1, 1, 1}};
   if (!ccw) { /* the same corners clockwise */
-    P.x[1] = x0; P.y[1] = y1;
-    P.x[3] = x1; P.y[3] = y0;
+    P.x[1] = x0;
+    P.y[1] = y1;
+    P.x[3] = x1;
+    P.y[3] = y0;
   }
   return P;
 }
@@ -533,9 +565,11 @@ START_TEST(diffusion_smooths_bump)
     const double c = rate[NL][NL];
     ck_assert_msg(c < 0, "centre rate %g is not negative", c);
     for (int x = -1; x <= 1; x++)
-      for (int y = -1; y <= 1; y++) ck_assert_msg(rate[NL + x][NL + y] < 0, "rate at (%d, %d) %g not negative", x, y, rate[NL + x][NL + y]);
+      for (int y = -1; y <= 1; y++)
+        ck_assert_msg(rate[NL + x][NL + y] < 0, "rate at (%d, %d) %g not negative", x, y, rate[NL + x][NL + y]);
     for (int r = 3; r <= 4; r++)
-      ck_assert_msg(rate[NL + r][NL] > 0 && rate[NL][NL - r] > 0 && rate[NL + r][NL + r] > 0, "ring r = %d: rates %g %g %g not positive", r, rate[NL + r][NL], rate[NL][NL - r],
+      ck_assert_msg(rate[NL + r][NL] > 0 && rate[NL][NL - r] > 0 && rate[NL + r][NL + r] > 0,
+                    "ring r = %d: rates %g %g %g not positive", r, rate[NL + r][NL], rate[NL][NL - r],
                     rate[NL + r][NL + r]);
     ck_assert_msg(fabs(sum) < 1e-12 * fabs(c / RHO0), "sum of V_i drho_i/dt = %g, centre %g", sum, c / RHO0);
     ck_assert(sumabs > 10 * fabs(c / RHO0)); /* the sum is not zero merely because every rate is */
@@ -550,17 +584,19 @@ END_TEST
    high). */
 START_TEST(diffusion_hydrostatic_slope)
 {
-  const double rho0 = 1000, g = 9.81, H = 0.2, gamma = 7, B = 200 * rho0 * g * H / gamma, c02 = B * gamma / rho0, h = 0.013;
+  const double rho0 = 1000, g = 9.81, H = 0.2, gamma = 7, B = 200 * rho0 * g * H / gamma, c02 = B * gamma / rho0,
+               h  = 0.013;
   const double yi = 0.01, yj = yi + 2 * h;
-  const double ri = rho0 * pow(1 + (gamma - 1) * rho0 * g * (H - yi) / (gamma * B), 1 / (gamma - 1));
-  const double rj = rho0 * pow(1 + (gamma - 1) * rho0 * g * (H - yj) / (gamma * B), 1 / (gamma - 1));
+  const double ri    = rho0 * pow(1 + (gamma - 1) * rho0 * g * (H - yi) / (gamma * B), 1 / (gamma - 1));
+  const double rj    = rho0 * pow(1 + (gamma - 1) * rho0 * g * (H - yj) / (gamma * B), 1 / (gamma - 1));
   const double exact = rj - ri, lin = rho0 / c02 * g * (yi - yj); /* (rho0/c0^2)(-f.(r_i - r_j)), f = (0, -g) */
   double       hk[2];
   sph_diffusion_hydro_slope(gamma, rho0, hk);
   {
     const double k = hk[0] + hk[1] * (ri + rj);
     ck_assert_msg(fabs(lin * k - exact) < 1e-3 * fabs(exact), "with the slope: %.8g against %.8g", lin * k, exact);
-    ck_assert_msg(fabs(lin - exact) > 0.02 * fabs(exact), "the slope of rho0 alone is already within 2 %%: %.8g against %.8g", lin, exact);
+    ck_assert_msg(fabs(lin - exact) > 0.02 * fabs(exact),
+                  "the slope of rho0 alone is already within 2 %%: %.8g against %.8g", lin, exact);
   }
   sph_diffusion_hydro_slope(gamma, rho0, hk);
   ck_assert(fabs(hk[0] + hk[1] * 2 * rho0 - 1) < 1e-15); /* k(rho0) = 1 */
@@ -581,9 +617,11 @@ START_TEST(diffusion_uniform_and_hydrostatic)
   {
     const double surf = Rate(Hydrostatic, 0, 0, -W, W, -D, 0, 0), bed = Rate(Hydrostatic, 0, -D, -W, W, -D, 0, 0);
     const double mid = Rate(Hydrostatic, 0, -D / 2, -W, W, -D, 0, 0);
-    ck_assert_msg(surf > 0.1 * scale && bed < -0.1 * scale, "plain term: surface %g bed %g (scale %g)", surf, bed, scale);
+    ck_assert_msg(surf > 0.1 * scale && bed < -0.1 * scale, "plain term: surface %g bed %g (scale %g)", surf, bed,
+                  scale);
     /* in the interior only the m_j/rho_j weights break the pair symmetry: second order in a */
-    ck_assert_msg(fabs(mid) < 2 * HYD_A * HYD_A && fabs(mid) < 0.05 * surf, "plain term in the interior %g vs surface %g", mid, surf);
+    ck_assert_msg(fabs(mid) < 2 * HYD_A * HYD_A && fabs(mid) < 0.05 * surf,
+                  "plain term in the interior %g vs surface %g", mid, surf);
   }
   for (int x = -W; x <= W; x++)
     for (int y = -D; y <= 0; y++) {

@@ -20,11 +20,13 @@ static PetscErrorCode ParticleWorks(Sim *sim, const ParticleView *P, PetscReal *
       if (qs < cl->nowned && qt < cl->nowned) {
         w[qs] += 0.5 * ListedPairWork;
         w[qt] += 0.5 * ListedPairWork;
-      } else w[qs < cl->nowned ? qs : qt] += ListedPairWork;
+      } else
+        w[qs < cl->nowned ? qs : qt] += ListedPairWork;
     }
   }
   if (cl->wlisted)
-    for (PetscInt k = 0; k < cl->wn; k++) w[cl->src[cl->wslot[k]]] += ListedPairWork * (PetscReal)(cl->wstart[k + 1] - cl->wstart[k]);
+    for (PetscInt k = 0; k < cl->wn; k++)
+      w[cl->src[cl->wslot[k]]] += ListedPairWork * (PetscReal)(cl->wstart[k + 1] - cl->wstart[k]);
   PetscFunctionReturn(0);
 }
 

@@ -13,15 +13,19 @@ static MPI_Comm  exit_comm   = MPI_COMM_NULL; /* a duplicate of the world that o
    (PETSC_ERR_NOT_CONVERGED) or blew up (PETSC_ERR_FP); PETSc's banner and traceback only with -debug. */
 static PetscBool IsInputError(PetscErrorCode n)
 {
-  return n == PETSC_ERR_NOT_CONVERGED || n == PETSC_ERR_FP || n == PETSC_ERR_ARG_WRONG || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_ARG_INCOMP || n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_FILE_READ || n == PETSC_ERR_FILE_WRITE || n == PETSC_ERR_FILE_UNEXPECTED
-           ? PETSC_TRUE
-           : PETSC_FALSE;
+  return n == PETSC_ERR_NOT_CONVERGED || n == PETSC_ERR_FP || n == PETSC_ERR_ARG_WRONG ||
+                 n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_ARG_INCOMP || n == PETSC_ERR_USER_INPUT ||
+                 n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_FILE_READ || n == PETSC_ERR_FILE_WRITE ||
+                 n == PETSC_ERR_FILE_UNEXPECTED
+             ? PETSC_TRUE
+             : PETSC_FALSE;
 }
 
 /* The first report of the first input error prints its message once per communicator; the reports of the callers
    it passes through print nothing. A check on one rank only (PETSC_COMM_SELF off rank 0) keeps PETSc's report so
    the message is not lost. */
-static PetscErrorCode OneLine(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+static PetscErrorCode OneLine(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n,
+                              PetscErrorType p, const char *mess, void *ctx)
 {
   PetscMPIInt rank = 0, size = 1, wrank = 0;
 
@@ -33,7 +37,8 @@ static PetscErrorCode OneLine(MPI_Comm comm, int line, const char *fun, const ch
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &wrank);
   if (rank == 0 && size == 1 && wrank != 0) return PetscTraceBackErrorHandler(comm, line, fun, file, n, p, mess, ctx);
-  if (input_error) return n; /* the first one is the cause; later ones (a collective check of a rank's failure) repeat it */
+  if (input_error)
+    return n; /* the first one is the cause; later ones (a collective check of a rank's failure) repeat it */
   input_error = PETSC_TRUE;
   if (rank == 0) {
     fprintf(stderr, "sphwave: error: %s\n", mess ? mess : "bad input");
@@ -100,7 +105,7 @@ static PetscInt EditDistance(const char *a, const char *b)
 
 const char *InputClosestName(const char *s, const char *const *names, PetscInt n, PetscInt max)
 {
-  const char *best = NULL;
+  const char *best  = NULL;
   PetscInt    dbest = max + 1;
 
   for (PetscInt k = 0; k < n; k++) {
@@ -114,15 +119,18 @@ const char *InputClosestName(const char *s, const char *const *names, PetscInt n
 }
 
 /* sphwave's families of options; numbered families (-obstacle_poly1, ...) match by prefix */
-static const char *const families[] = {"sph_", "tank_", "output_", "beach_", "dambreak_", "drop_", "gauge_", "measure_", "obstacle_", "probe_", "slosh_", "solid_", "solitary_", "wavemaker", "scene", "quiet", "still_", "debug", "dry_run", "checkpoint_", "restart"};
+static const char *const families[] = {"sph_",      "tank_",       "output_",   "beach_", "dambreak_", "drop_",
+                                       "gauge_",    "measure_",    "obstacle_", "probe_", "slosh_",    "solid_",
+                                       "solitary_", "wavemaker",   "scene",     "quiet",  "still_",    "debug",
+                                       "dry_run",   "checkpoint_", "restart"};
 
 PetscErrorCode InputCheckUnusedOptions(MPI_Comm comm)
 {
-  PetscInt   n, nbad = 0;
-  char     **names, **values;
-  PetscBool  warn = PETSC_FALSE;
-  const PetscInt nknown = (PetscInt)(sizeof(SPHOptionNames) / sizeof(SPHOptionNames[0]));
-  char       first[PETSC_MAX_PATH_LEN] = "";
+  PetscInt       n, nbad = 0;
+  char         **names, **values;
+  PetscBool      warn                      = PETSC_FALSE;
+  const PetscInt nknown                    = (PetscInt)(sizeof(SPHOptionNames) / sizeof(SPHOptionNames[0]));
+  char           first[PETSC_MAX_PATH_LEN] = "";
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-options_left", &warn));
@@ -137,11 +145,18 @@ PetscErrorCode InputCheckUnusedOptions(MPI_Comm comm)
     close = InputClosestName(opt, SPHOptionNames, nknown, 2);
     if (!ours && !close) continue; /* PETSc's, or somebody else's */
     close = InputClosestName(opt, SPHOptionNames, nknown, 1000);
-    if (warn) PetscCall(PetscPrintf(comm, "sphwave: warning: option %s was not read by anything (did you mean %s?)\n", opt, close ? close : "?"));
-    else if (!nbad++) PetscCall(PetscSNPrintf(first, sizeof(first), "unknown option %s (did you mean %s?): nothing reads it; sphwave -help lists the options, -options_left makes this a warning", opt, close ? close : "?"));
+    if (warn)
+      PetscCall(PetscPrintf(comm, "sphwave: warning: option %s was not read by anything (did you mean %s?)\n", opt,
+                            close ? close : "?"));
+    else if (!nbad++)
+      PetscCall(PetscSNPrintf(first, sizeof(first),
+                              "unknown option %s (did you mean %s?): nothing reads it; sphwave -help lists the "
+                              "options, -options_left makes this a warning",
+                              opt, close ? close : "?"));
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
-  PetscCheck(!nbad, comm, PETSC_ERR_USER_INPUT, "%s%s", first, nbad > 1 ? " (and more: each is named by a run without the first)" : "");
+  PetscCheck(!nbad, comm, PETSC_ERR_USER_INPUT, "%s%s", first,
+             nbad > 1 ? " (and more: each is named by a run without the first)" : "");
   PetscFunctionReturn(0);
 }
 
@@ -150,18 +165,39 @@ PetscErrorCode InputWarnResolution(MPI_Comm comm, PetscReal H, PetscReal dx, Pet
   const PetscReal v = PetscSqrtReal(2.0 * g * H); /* the speed of water falling or running down over H */
 
   PetscFunctionBeginUser;
-  if (H < 5.0 * dx) PetscCall(PetscPrintf(comm, "sphwave: warning: the depth H = %g m is %.2g particle spacings (-sph_dx %g); at least 5 are needed for a usable answer, 20 or more for waves\n", (double)H, (double)(H / dx), (double)dx));
-  if (c0 < 0.999 * 10.0 * v) PetscCall(PetscPrintf(comm, "sphwave: warning: the sound speed c0 = %g m/s is below 10 times the free-fall speed sqrt(2 g H) = %g m/s, so density errors pass 1 %%; raise -sph_bcoef to 200 or more\n", (double)c0, (double)v));
+  if (H < 5.0 * dx)
+    PetscCall(PetscPrintf(comm,
+                          "sphwave: warning: the depth H = %g m is %.2g particle spacings (-sph_dx %g); at least 5 are "
+                          "needed for a usable answer, 20 or more for waves\n",
+                          (double)H, (double)(H / dx), (double)dx));
+  if (c0 < 0.999 * 10.0 * v)
+    PetscCall(PetscPrintf(comm,
+                          "sphwave: warning: the sound speed c0 = %g m/s is below 10 times the free-fall speed sqrt(2 "
+                          "g H) = %g m/s, so density errors pass 1 %%; raise -sph_bcoef to 200 or more\n",
+                          (double)c0, (double)v));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode InputWarnWallRows(MPI_Comm comm, PetscInt rows, PetscReal hcoef, PetscBool pressure_walls, PetscInt kernel)
+PetscErrorCode InputWarnWallRows(MPI_Comm comm, PetscInt rows, PetscReal hcoef, PetscBool pressure_walls,
+                                 PetscInt kernel)
 {
   const double   share = sph_kernel_wall_share((int)kernel, hcoef, (int)rows);
   const PetscInt need  = (PetscInt)PetscCeilReal(2.0 * hcoef - 1e-9);
 
   PetscFunctionBeginUser;
-  if (share < 0.95) PetscCall(PetscPrintf(comm, "sphwave: warning: -sph_wall_rows %" PetscInt_FMT " holds %.0f %% of the kernel weight a fluid particle next to a wall should see in it at h = %g dx (under 95 %%): the wall is too thin to hold the fluid; give %" PetscInt_FMT " or more\n", rows, 100.0 * share, (double)hcoef, rows + 1));
-  else if (pressure_walls && rows < need) PetscCall(PetscPrintf(comm, "sphwave: warning: -sph_wall_rows %" PetscInt_FMT " does not fill the kernel's support in the wall at h = %g dx (%" PetscInt_FMT " rows do): a particle that reaches the surface is then drawn in by the pressure walls, and the no-penetration guard holds it there; give %" PetscInt_FMT "\n", rows, (double)hcoef, need, need));
+  if (share < 0.95)
+    PetscCall(PetscPrintf(comm,
+                          "sphwave: warning: -sph_wall_rows %" PetscInt_FMT
+                          " holds %.0f %% of the kernel weight a fluid particle next to a wall should see in it at h = "
+                          "%g dx (under 95 %%): the wall is too thin to hold the fluid; give %" PetscInt_FMT
+                          " or more\n",
+                          rows, 100.0 * share, (double)hcoef, rows + 1));
+  else if (pressure_walls && rows < need)
+    PetscCall(PetscPrintf(comm,
+                          "sphwave: warning: -sph_wall_rows %" PetscInt_FMT
+                          " does not fill the kernel's support in the wall at h = %g dx (%" PetscInt_FMT
+                          " rows do): a particle that reaches the surface is then drawn in by the pressure walls, and "
+                          "the no-penetration guard holds it there; give %" PetscInt_FMT "\n",
+                          rows, (double)hcoef, need, need));
   PetscFunctionReturn(0);
 }

@@ -30,7 +30,7 @@ PetscErrorCode SimPlan(Sim *sim)
 {
   const SPHParams *par = &sim->par;
   ParticleView     P;
-  PetscInt64       loc[2] = {0, 0}, mn[2], mx[2];
+  PetscInt64       loc[2]   = {0, 0}, mn[2], mx[2];
   PetscReal        per_step = 0, dt = 0, rss_loc, rss_max, steps, nsnap, bytes_snap;
   struct rusage    ru;
 
@@ -46,12 +46,26 @@ PetscErrorCode SimPlan(Sim *sim)
   PetscCallMPI(MPI_Allreduce(&rss_loc, &rss_max, 1, MPIU_REAL, MPI_MAX, sim->comm));
   steps      = par->tfinal / dt;
   nsnap      = par->output_interval > 0 ? PetscFloorReal(par->tfinal / par->output_interval + 1e-9) + 1 : 0;
-  bytes_snap = (PetscReal)(sim->mig.inv.nfluid + sim->mig.inv.nbound) * (2 * 8 + 2 * 8 + 8 + 8 + 4 + 8 + 4); /* x, v, rho, p, kind, id, rank */
+  bytes_snap = (PetscReal)(sim->mig.inv.nfluid + sim->mig.inv.nbound) *
+               (2 * 8 + 2 * 8 + 8 + 8 + 4 + 8 + 4); /* x, v, rho, p, kind, id, rank */
   PetscCall(PetscPrintf(sim->comm, "sphwave: dry run of scene %s (nothing is written)\n", sim->scene.name));
-  PetscCall(PetscPrintf(sim->comm, "  particles: %" PetscInt_FMT " fluid + %" PetscInt_FMT " boundary on %d ranks (%" PetscInt_FMT " x %" PetscInt_FMT "); per rank %" PetscInt64_FMT "-%" PetscInt64_FMT " fluid, %" PetscInt64_FMT "-%" PetscInt64_FMT " boundary\n", sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm, sim->dec.pn, mn[0], mx[0], mn[1], mx[1]));
-  PetscCall(PetscPrintf(sim->comm, "  time step: %.3g s at the start (CFL %g, h %g m, c0 %g m/s; it shrinks when the flow speeds up), so at least %.0f steps to t = %g s\n", (double)dt, (double)par->cfl, (double)par->h, (double)par->c0, (double)steps, (double)par->tfinal));
-  PetscCall(PetscPrintf(sim->comm, "  wall time: %.3g s per step (measured over 5 steps), so %.0f s (%.2g h) or more for the run\n", (double)per_step, (double)(per_step * steps), (double)(per_step * steps / 3600.0)));
+  PetscCall(PetscPrintf(sim->comm,
+                        "  particles: %" PetscInt_FMT " fluid + %" PetscInt_FMT " boundary on %d ranks (%" PetscInt_FMT
+                        " x %" PetscInt_FMT "); per rank %" PetscInt64_FMT "-%" PetscInt64_FMT
+                        " fluid, %" PetscInt64_FMT "-%" PetscInt64_FMT " boundary\n",
+                        sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm, sim->dec.pn, mn[0],
+                        mx[0], mn[1], mx[1]));
+  PetscCall(PetscPrintf(sim->comm,
+                        "  time step: %.3g s at the start (CFL %g, h %g m, c0 %g m/s; it shrinks when the flow speeds "
+                        "up), so at least %.0f steps to t = %g s\n",
+                        (double)dt, (double)par->cfl, (double)par->h, (double)par->c0, (double)steps,
+                        (double)par->tfinal));
+  PetscCall(PetscPrintf(
+      sim->comm, "  wall time: %.3g s per step (measured over 5 steps), so %.0f s (%.2g h) or more for the run\n",
+      (double)per_step, (double)(per_step * steps), (double)(per_step * steps / 3600.0)));
   PetscCall(PetscPrintf(sim->comm, "  memory: %.0f MB on the largest rank after set-up\n", (double)rss_max));
-  PetscCall(PetscPrintf(sim->comm, "  output: %.0f snapshots of %.3g MB (%.3g GB) in %s, plus the CSV records\n", (double)nsnap, (double)(bytes_snap / 1e6), (double)(nsnap * bytes_snap / 1e9), par->output_dir));
+  PetscCall(PetscPrintf(sim->comm, "  output: %.0f snapshots of %.3g MB (%.3g GB) in %s, plus the CSV records\n",
+                        (double)nsnap, (double)(bytes_snap / 1e6), (double)(nsnap * bytes_snap / 1e9),
+                        par->output_dir));
   PetscFunctionReturn(0);
 }

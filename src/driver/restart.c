@@ -22,7 +22,8 @@ PetscErrorCode SimSignalsInstall(void)
   sa.sa_handler = OnSignal;
   sa.sa_flags   = SA_RESTART; /* a signal during I/O or MPI must not fail the call */
   sigemptyset(&sa.sa_mask);
-  PetscCheck(sigaction(SIGTERM, &sa, NULL) == 0 && sigaction(SIGUSR1, &sa, NULL) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "Cannot install the signal handler: %s", strerror(errno));
+  PetscCheck(sigaction(SIGTERM, &sa, NULL) == 0 && sigaction(SIGUSR1, &sa, NULL) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS,
+             "Cannot install the signal handler: %s", strerror(errno));
   PetscFunctionReturn(0);
 }
 
@@ -35,7 +36,8 @@ int SimSignalCaught(void) { return (int)caught; }
 static PetscErrorCode SceneOf(const Sim *sim, CheckpointScene *cs)
 {
   const Scene    *sc      = &sim->scene;
-  const PetscReal geom[9] = {sc->lo[0], sc->lo[1], sc->hi[0], sc->hi[1], sc->tank_lo[0], sc->tank_lo[1], sc->tank_hi[0], sc->tank_hi[1], sim->par.dx};
+  const PetscReal geom[9] = {sc->lo[0],      sc->lo[1],      sc->hi[0],      sc->hi[1],  sc->tank_lo[0],
+                             sc->tank_lo[1], sc->tank_hi[0], sc->tank_hi[1], sim->par.dx};
 
   PetscFunctionBeginUser;
   PetscCall(PetscStrncpy(cs->name, sc->name, sizeof(cs->name)));
@@ -54,7 +56,8 @@ PetscErrorCode SimCheckpointWrite(Sim *sim, const char *grids, char *path, size_
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(SimLogEvents.checkpoint, 0, 0, 0, 0));
   PetscCall(PetscMemzero(&st, sizeof(st)));
-  PetscCheck(dec->pm + dec->pn + 2 <= CHECKPOINT_MAX_CUTS, sim->comm, PETSC_ERR_SUP, "Rank grid %" PetscInt_FMT " x %" PetscInt_FMT " too large for the checkpoint", dec->pm, dec->pn);
+  PetscCheck(dec->pm + dec->pn + 2 <= CHECKPOINT_MAX_CUTS, sim->comm, PETSC_ERR_SUP,
+             "Rank grid %" PetscInt_FMT " x %" PetscInt_FMT " too large for the checkpoint", dec->pm, dec->pn);
   PetscCall(SceneOf(sim, &st.scene));
   st.t    = sim->t;
   st.dt   = sim->dt;
@@ -74,7 +77,7 @@ PetscErrorCode SimCheckpointWrite(Sim *sim, const char *grids, char *path, size_
   for (PetscInt i = 0; i <= dec->pm; i++) st.cuts[i] = dec->cx[i];
   for (PetscInt j = 0; j <= dec->pn; j++) st.cuts[dec->pm + 1 + j] = dec->cy[j];
   st.run       = sim->run;
-  st.run.grids = NULL; /* the snapshot writer's, passed as grids */
+  st.run.grids = NULL;  /* the snapshot writer's, passed as grids */
   if (sim->rank == 0) { /* the CSV files as long as they are now: a restart cuts them back to this */
     const char *names[SPH_MAX_CSV];
     PetscCall(CSVLengths(&st.ncsv, names, st.csv_bytes));
@@ -104,11 +107,15 @@ static PetscErrorCode RestoreCuts(Sim *sim, const PetscInt64 *cuts)
   for (PetscInt i = 0; i < dec->pm; i++)
     for (PetscInt64 c = cuts[i]; c < cuts[i + 1]; c++) wx[c] = 1.0 / (PetscReal)(cuts[i + 1] - cuts[i]);
   for (PetscInt j = 0; j < dec->pn; j++)
-    for (PetscInt64 c = cuts[dec->pm + 1 + j]; c < cuts[dec->pm + 2 + j]; c++) wy[c] = 1.0 / (PetscReal)(cuts[dec->pm + 2 + j] - cuts[dec->pm + 1 + j]);
+    for (PetscInt64 c = cuts[dec->pm + 1 + j]; c < cuts[dec->pm + 2 + j]; c++)
+      wy[c] = 1.0 / (PetscReal)(cuts[dec->pm + 2 + j] - cuts[dec->pm + 1 + j]);
   PetscCall(DecompRecut(dec, wx, wy));
   PetscCall(PetscFree2(wx, wy));
-  for (PetscInt i = 0; i <= dec->pm; i++) PetscCheck(dec->cx[i] == cuts[i], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
-  for (PetscInt j = 0; j <= dec->pn; j++) PetscCheck(dec->cy[j] == cuts[dec->pm + 1 + j], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
+  for (PetscInt i = 0; i <= dec->pm; i++)
+    PetscCheck(dec->cx[i] == cuts[i], sim->comm, PETSC_ERR_PLIB, "The checkpoint's cuts were not reproduced");
+  for (PetscInt j = 0; j <= dec->pn; j++)
+    PetscCheck(dec->cy[j] == cuts[dec->pm + 1 + j], sim->comm, PETSC_ERR_PLIB,
+               "The checkpoint's cuts were not reproduced");
   PetscCall(CellListDestroy(&sim->cl)); /* over the new box */
   PetscCall(CellListCreate(dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
   PetscFunctionReturn(0);
@@ -124,8 +131,8 @@ PetscErrorCode SimRestart(Sim *sim, const char *file)
   PetscCall(SceneOf(sim, &scene));
   PetscCall(CheckpointRead(sim->comm, file, &scene, grid, sim->sw, &st));
   if (sim->rank == 0) PetscCall(CSVResume(st.csv_names, st.ncsv, st.csv_bytes));
-  PetscCall(MigratorCreate( /* the invariants of the checkpoint's particles */
-    sim->sw, sim->mig.dist, sim->mig.cfl, sim->mig.h, sim->mig.c0, &sim->mig));
+  PetscCall(MigratorCreate(/* the invariants of the checkpoint's particles */
+                           sim->sw, sim->mig.dist, sim->mig.cfl, sim->mig.h, sim->mig.c0, &sim->mig));
   sim->t           = st.t;
   sim->dt          = st.dt;
   sim->step        = (PetscInt)st.step;
@@ -139,7 +146,8 @@ PetscErrorCode SimRestart(Sim *sim, const char *file)
     PetscCall(RestoreCuts(sim, st.cuts));
     sim->imbalance_cut = st.imbalance_cut;
     sim->mig.force     = st.migrate_force ? PETSC_TRUE : PETSC_FALSE;
-  } else PetscCall(SimRedistribute(sim)); /* this run's ranks: cuts balanced on the particles as they are now */
+  } else
+    PetscCall(SimRedistribute(sim)); /* this run's ranks: cuts balanced on the particles as they are now */
   sim->mig.count += (PetscInt)st.migrations;
   sim->run = st.run; /* grids: now the simulation's */
   sim->run.restarts++;

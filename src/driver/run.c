@@ -7,7 +7,10 @@
 #include "sph_input.h"
 
 /* Due when t has reached the next multiple of the interval; a tiny tolerance absorbs round-off in t. */
-static PetscBool Due(PetscReal t, PetscReal next) { return t >= next - 1e-9 * PetscMax(1.0, PetscAbsReal(next)) ? PETSC_TRUE : PETSC_FALSE; }
+static PetscBool Due(PetscReal t, PetscReal next)
+{
+  return t >= next - 1e-9 * PetscMax(1.0, PetscAbsReal(next)) ? PETSC_TRUE : PETSC_FALSE;
+}
 
 /* Collective, once per step: whether a checkpoint is due (interval, wall clock or a signal, agreed by all ranks
    with one small reduction) and the signal that asks the run to stop afterwards (0: none). */
@@ -75,10 +78,10 @@ static PetscErrorCode WorkStats(Sim *sim, RunSummary *sum)
   loc[3] = sim->halo.nghost;
   PetscCallMPI(MPI_Allreduce(loc, tot, 4, MPIU_INT64, MPI_SUM, sim->comm));
   PetscCallMPI(MPI_Allreduce(loc, mx, 4, MPIU_INT64, MPI_MAX, sim->comm));
-  sum->ghosts       = tot[3];
-  sum->ghosts_max   = mx[3];
-  sum->ghost_record = (PetscInt)sim->halo.recsize;
-  sum->ghost_refresh = sim->halo.nstate * (PetscInt)sizeof(PetscReal);
+  sum->ghosts              = tot[3];
+  sum->ghosts_max          = mx[3];
+  sum->ghost_record        = (PetscInt)sim->halo.recsize;
+  sum->ghost_refresh       = sim->halo.nstate * (PetscInt)sizeof(PetscReal);
   sum->candidates          = tot[0];
   sum->within              = tot[1];
   sum->imbalance_pairs     = tot[1] > 0 ? (PetscReal)mx[1] * sim->size / (PetscReal)tot[1] : 1.0;
@@ -108,7 +111,9 @@ static PetscErrorCode Checkpoint(Sim *sim, Output *out, Probes *pr, PetscLogDoub
   PetscCall(SimCheckpointWrite(sim, grids, path, len));
   sim->run.wall -= a - t0;
   PetscCall(PetscTime(&b));
-  if (!sim->par.quiet) PetscCall(PetscPrintf(sim->comm, "checkpoint at step %" PetscInt_FMT ", t = %.6g s: %s (%.2f s)\n", sim->step, (double)sim->t, path, (double)(b - a)));
+  if (!sim->par.quiet)
+    PetscCall(PetscPrintf(sim->comm, "checkpoint at step %" PetscInt_FMT ", t = %.6g s: %s (%.2f s)\n", sim->step,
+                          (double)sim->t, path, (double)(b - a)));
   PetscFunctionReturn(0);
 }
 
@@ -138,8 +143,15 @@ PetscErrorCode SimRun(Sim *sim)
     pr.runup_max = sim->run.runup_max;
   }
   PetscCall(InputCheckUnusedOptions(sim->comm)); /* every option has been read by now */
-  PetscCall(PetscPrintf(sim->comm, "sphwave: scene %s, %" PetscInt_FMT " fluid + %" PetscInt_FMT " boundary particles on %d ranks (%" PetscInt_FMT " x %" PetscInt_FMT "), cells %" PetscInt_FMT " x %" PetscInt_FMT ", dx %g m, h %g m, c0 %g m/s\n", sim->scene.name, sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm, sim->dec.pn, sim->dec.M, sim->dec.N, (double)par->dx, (double)par->h, (double)par->c0));
-  if (sim->run.resumed) PetscCall(PetscPrintf(sim->comm, "sphwave: continuing from %s at step %" PetscInt_FMT ", t = %.6g s\n", sim->ckpt.restart, sim->step, (double)sim->t));
+  PetscCall(PetscPrintf(sim->comm,
+                        "sphwave: scene %s, %" PetscInt_FMT " fluid + %" PetscInt_FMT
+                        " boundary particles on %d ranks (%" PetscInt_FMT " x %" PetscInt_FMT "), cells %" PetscInt_FMT
+                        " x %" PetscInt_FMT ", dx %g m, h %g m, c0 %g m/s\n",
+                        sim->scene.name, sim->mig.inv.nfluid, sim->mig.inv.nbound, (int)sim->size, sim->dec.pm,
+                        sim->dec.pn, sim->dec.M, sim->dec.N, (double)par->dx, (double)par->h, (double)par->c0));
+  if (sim->run.resumed)
+    PetscCall(PetscPrintf(sim->comm, "sphwave: continuing from %s at step %" PetscInt_FMT ", t = %.6g s\n",
+                          sim->ckpt.restart, sim->step, (double)sim->t));
   PetscCall(PetscLogStageRegister("TimeLoop", &stage));
   PetscCall(PetscLogStagePush(stage));
   PetscCall(PetscTime(&t0));
@@ -147,7 +159,7 @@ PetscErrorCode SimRun(Sim *sim)
   for (;;) {
     const PetscBool at_end = sim->t >= par->tfinal - 1e-12 * PetscMax(1.0, par->tfinal) ? PETSC_TRUE : PETSC_FALSE;
     const PetscBool done   = at_end || (par->max_steps >= 0 && sim->step >= par->max_steps) ? PETSC_TRUE : PETSC_FALSE;
-    PetscBool       write = PETSC_FALSE;
+    PetscBool       write  = PETSC_FALSE;
     if (!measured) PetscCall(Measure(sim, &out, &pr, done));
     measured = PETSC_FALSE;
     if (done) {
@@ -170,7 +182,10 @@ PetscErrorCode SimRun(Sim *sim)
       char path[PETSC_MAX_PATH_LEN];
       PetscCall(Checkpoint(sim, &out, &pr, t0, path, sizeof(path)));
       if (sig) {
-        PetscCall(PetscSNPrintf(stopped, sizeof(stopped), "signal %s at step %" PetscInt_FMT ", t = %.6g s: checkpoint written to %s; continue with -restart %s", SimSignalName(sig), sim->step, (double)sim->t, path, path));
+        PetscCall(PetscSNPrintf(stopped, sizeof(stopped),
+                                "signal %s at step %" PetscInt_FMT
+                                ", t = %.6g s: checkpoint written to %s; continue with -restart %s",
+                                SimSignalName(sig), sim->step, (double)sim->t, path, path));
         break;
       }
     }
@@ -180,16 +195,35 @@ PetscErrorCode SimRun(Sim *sim)
     if (!par->quiet && tnow - tlast > 5.0) {
       const PetscReal frac = par->tfinal > 0 ? sim->t / par->tfinal : 1.0;
       tlast                = tnow;
-      PetscCall(PetscPrintf(sim->comm, "step %8" PetscInt_FMT "  t %.5f s  dt %.3e s  %5.1f%%  ETA %.0f s\n", sim->step, (double)sim->t, (double)sim->dt, (double)(100 * frac), frac > 0 ? (double)((tnow - t0) * (1 - frac) / frac) : 0.0));
+      PetscCall(PetscPrintf(sim->comm, "step %8" PetscInt_FMT "  t %.5f s  dt %.3e s  %5.1f%%  ETA %.0f s\n", sim->step,
+                            (double)sim->t, (double)sim->dt, (double)(100 * frac),
+                            frac > 0 ? (double)((tnow - t0) * (1 - frac) / frac) : 0.0));
     }
   }
   PetscCall(PetscTime(&tnow));
   PetscCall(PetscLogStagePop());
-  sum = (RunSummary){.scene = sim->scene.name, .ranks = sim->size, .nfluid = sim->mig.inv.nfluid, .nbound = sim->mig.inv.nbound, .steps = sim->step, .migrations = sim->mig.count, .rebalances = sim->nrebalance, .restarts = sim->run.restarts, .stopped = stopped[0] ? stopped : NULL, .t = sim->t, .wall = sim->run.wall + tnow - t0, .cells = {sim->dec.M, sim->dec.N}, .rank_grid = {sim->dec.pm, sim->dec.pn}, .imbalance_pairs = 1, .imbalance_particles = 1, .imbalance_work_run = 1, .list_reuses = sim->nreused, .pair_sums = SPHRatesLoop(&sim->par)};
+  sum = (RunSummary){.scene               = sim->scene.name,
+                     .ranks               = sim->size,
+                     .nfluid              = sim->mig.inv.nfluid,
+                     .nbound              = sim->mig.inv.nbound,
+                     .steps               = sim->step,
+                     .migrations          = sim->mig.count,
+                     .rebalances          = sim->nrebalance,
+                     .restarts            = sim->run.restarts,
+                     .stopped             = stopped[0] ? stopped : NULL,
+                     .t                   = sim->t,
+                     .wall                = sim->run.wall + tnow - t0,
+                     .cells               = {sim->dec.M, sim->dec.N},
+                     .rank_grid           = {sim->dec.pm, sim->dec.pn},
+                     .imbalance_pairs     = 1,
+                     .imbalance_particles = 1,
+                     .imbalance_work_run  = 1,
+                     .list_reuses         = sim->nreused,
+                     .pair_sums           = SPHRatesLoop(&sim->par)};
   PetscCall(WorkStats(sim, &sum));
   PetscCallMPI(MPI_Allreduce(&sim->nguarded, &sum.guarded, 1, MPIU_INT, MPI_SUM, sim->comm));
   if (sim->fault.cause != SPH_HEALTHY) { /* the state that failed, for a look in ParaView, then a non-zero exit */
-    char      msg[1024];
+    char         msg[1024];
     ParticleView P;
     PetscCall(SimGetParticles(sim, &P));
     PetscCall(OutputSnapshot(&out, &P, par, sim->t));
@@ -200,11 +234,19 @@ PetscErrorCode SimRun(Sim *sim)
     PetscCall(OutputSummary(&out, par, &sum));
     PetscCall(ProbesDestroy(&pr));
     PetscCall(OutputDestroy(&out));
-    SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "%s Last state: snapshot %" PetscInt_FMT " in %s.", msg, out.nsnap - 1, par->output_dir);
+    SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "%s Last state: snapshot %" PetscInt_FMT " in %s.", msg, out.nsnap - 1,
+            par->output_dir);
   }
   PetscCall(OutputSummary(&out, par, &sum));
-  if (stopped[0]) PetscCall(PetscPrintf(sim->comm, "sphwave: %s\n", stopped)); /* exit status 0: the run ends cleanly, to be continued */
-  else PetscCall(PetscPrintf(sim->comm, "sphwave: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %.3g fluid particle-steps/s; output in %s\n", sim->step, (double)sim->t, (double)(tnow - t0), (double)(tnow > t0 ? sim->mig.inv.nfluid * (double)sim->step / (tnow - t0) : 0.0), par->output_dir));
+  if (stopped[0])
+    PetscCall(
+        PetscPrintf(sim->comm, "sphwave: %s\n", stopped)); /* exit status 0: the run ends cleanly, to be continued */
+  else
+    PetscCall(PetscPrintf(
+        sim->comm,
+        "sphwave: %" PetscInt_FMT " steps to t = %g s in %.2f s wall, %.3g fluid particle-steps/s; output in %s\n",
+        sim->step, (double)sim->t, (double)(tnow - t0),
+        (double)(tnow > t0 ? sim->mig.inv.nfluid * (double)sim->step / (tnow - t0) : 0.0), par->output_dir));
   PetscCall(ProbesDestroy(&pr));
   PetscCall(OutputDestroy(&out));
   PetscFunctionReturn(0);

@@ -10,9 +10,10 @@ typedef struct {
   PetscReal *wx, *wy;
 } WorkSink;
 
-static PetscErrorCode WorkEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscInt body, PetscReal rho)
+static PetscErrorCode WorkEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscInt body,
+                               PetscReal rho)
 {
-  WorkSink       *s = (WorkSink *)sink->ctx;
+  WorkSink       *s  = (WorkSink *)sink->ctx;
   const PetscReal wt = ParticleWork(kind);
   const PetscInt  i  = DecompCellIndex((x - s->lo[0]) / s->w[0], s->M);
   const PetscInt  j  = DecompCellIndex((y - s->lo[1]) / s->w[1], s->N);
@@ -33,7 +34,8 @@ static PetscErrorCode Decompose(Sim *sim, PetscReal cellw)
 
   PetscFunctionBeginUser;
   PetscCall(DecompGridSize(sim->scene.lo, sim->scene.hi, cellw, &ws.M, &ws.N));
-  PetscCheck(ws.M >= 1 && ws.N >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene %s is smaller than one cell of 2h(1 + skin) = %g m", sim->scene.name, (double)cellw);
+  PetscCheck(ws.M >= 1 && ws.N >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Scene %s is smaller than one cell of 2h(1 + skin) = %g m", sim->scene.name, (double)cellw);
   for (int d = 0; d < 2; d++) ws.lo[d] = sim->scene.lo[d];
   ws.w[0] = (sim->scene.hi[0] - sim->scene.lo[0]) / ws.M;
   ws.w[1] = (sim->scene.hi[1] - sim->scene.lo[1]) / ws.N;
@@ -74,9 +76,14 @@ static PetscErrorCode LayEmit(ParticleSink *sink, PetscReal x, PetscReal y, Pets
     PetscCall(PetscArraycpy(nk, s->kind, 2 * s->n));
     PetscCall(PetscArraycpy(ng, s->gid, s->n));
     PetscCall(PetscFree3(s->buf, s->kind, s->gid));
-    s->buf = nb; s->kind = nk; s->gid = ng; s->cap = ncap;
+    s->buf  = nb;
+    s->kind = nk;
+    s->gid  = ng;
+    s->cap  = ncap;
   }
-  s->buf[3 * s->n] = x; s->buf[3 * s->n + 1] = y; s->buf[3 * s->n + 2] = rho;
+  s->buf[3 * s->n]      = x;
+  s->buf[3 * s->n + 1]  = y;
+  s->buf[3 * s->n + 2]  = rho;
   s->kind[2 * s->n]     = kind;
   s->kind[2 * s->n + 1] = body;
   s->gid[s->n]          = id;
@@ -115,7 +122,8 @@ static PetscErrorCode Lay(Sim *sim)
     P.x[2 * p]     = ls.buf[3 * p];
     P.x[2 * p + 1] = ls.buf[3 * p + 1];
     P.v[2 * p] = P.v[2 * p + 1] = 0.0;
-    if (sc->initial_velocity && ls.kind[2 * p] == SPH_KIND_FLUID) sc->initial_velocity(&sim->scene, &sim->par, P.x[2 * p], P.x[2 * p + 1], &P.v[2 * p]);
+    if (sc->initial_velocity && ls.kind[2 * p] == SPH_KIND_FLUID)
+      sc->initial_velocity(&sim->scene, &sim->par, P.x[2 * p], P.x[2 * p + 1], &P.v[2 * p]);
     P.rho[p]        = ls.buf[3 * p + 2];
     P.m[p]          = mass;
     P.kind[p]       = ls.kind[2 * p];
@@ -123,9 +131,11 @@ static PetscErrorCode Lay(Sim *sim)
     P.gid[p]        = ls.gid[p];
     P.xb[2 * p]     = P.x[2 * p];
     P.xb[2 * p + 1] = P.x[2 * p + 1];
-    PetscCheck(P.body[p] < sc->nbody, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Scene %s laid a particle on body %" PetscInt_FMT " of %" PetscInt_FMT, sc->name, P.body[p], sc->nbody);
+    PetscCheck(P.body[p] < sc->nbody, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+               "Scene %s laid a particle on body %" PetscInt_FMT " of %" PetscInt_FMT, sc->name, P.body[p], sc->nbody);
     if (P.kind[p] == SPH_KIND_MOVING) {
-      PetscCheck(P.body[p] >= 0 && sc->body[P.body[p]].moving && sc->motion, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Scene %s laid a moving particle on a body without a motion", sc->name);
+      PetscCheck(P.body[p] >= 0 && sc->body[P.body[p]].moving && sc->motion, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "Scene %s laid a moving particle on a body without a motion", sc->name);
       nmov++;
     }
   }
@@ -151,12 +161,14 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   PetscCall(SceneCreateFromOptions(comm, &sim->par, &sim->scene));
   PetscCall(SPHParamsSetDepth(&sim->par, sim->scene.H));
   PetscCall(InputWarnResolution(comm, sim->scene.H, sim->par.dx, sim->par.c0, sim->par.g > 0 ? sim->par.g : 9.81));
-  PetscCall(InputWarnWallRows(comm, sim->par.wall_rows, sim->par.hcoef, sim->par.wall == SPH_WALL_ADAMI ? PETSC_TRUE : PETSC_FALSE, sim->par.kernel));
+  PetscCall(InputWarnWallRows(comm, sim->par.wall_rows, sim->par.hcoef,
+                              sim->par.wall == SPH_WALL_ADAMI ? PETSC_TRUE : PETSC_FALSE, sim->par.kernel));
   /* cells 2h + skin wide; a particle may drift skin/2 before its rank must hand it over */
   cellw     = 2.0 * sim->par.h * (1.0 + sim->par.skin);
   skin_dist = 0.5 * (cellw - 2.0 * sim->par.h);
   PetscCall(Decompose(sim, cellw));
-  PetscCall(HaloCreate(comm, 2.0 * sim->par.h + skin_dist + sim->par.list_skin * sim->par.h, SPH_FIELD_GHOST | (sim->par.reproducible ? SPH_FIELD_ORDER : 0), &sim->halo));
+  PetscCall(HaloCreate(comm, 2.0 * sim->par.h + skin_dist + sim->par.list_skin * sim->par.h,
+                       SPH_FIELD_GHOST | (sim->par.reproducible ? SPH_FIELD_ORDER : 0), &sim->halo));
   sim->slots.ordered = sim->par.reproducible;
   PetscCall(CellListCreate(&sim->dec, sim->halo.radius, (2.0 + sim->par.list_skin) * sim->par.h, &sim->cl));
   PetscCall(Lay(sim));
@@ -169,12 +181,16 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
   sim->health.open_top        = !sim->scene.roof;
   sim->health.rho0            = sim->par.rho0;
   sim->health.max_density_dev = sim->par.max_density_dev;
-  PetscCheck(sim->mig.inv.nfluid > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene %s laid no fluid particles: check -sph_dx %g against the scene's sizes", sim->scene.name, (double)sim->par.dx);
+  PetscCheck(sim->mig.inv.nfluid > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Scene %s laid no fluid particles: check -sph_dx %g against the scene's sizes", sim->scene.name,
+             (double)sim->par.dx);
   PetscCall(CheckpointOptionsRead(comm, &sim->par, &sim->ckpt));
   sim->run.next_ckpt = sim->ckpt.interval;
   sim->run.runup_max = -PETSC_MAX_REAL;
-  if (sim->ckpt.restart[0]) PetscCall(SimRestart(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
-  else PetscCall(SimBalanceLaid(sim));
+  if (sim->ckpt.restart[0])
+    PetscCall(SimRestart(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
+  else
+    PetscCall(SimBalanceLaid(sim));
   *simp = sim;
   PetscFunctionReturn(0);
 }

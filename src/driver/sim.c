@@ -37,7 +37,8 @@ PetscErrorCode SimBuildNeighbours(Sim *sim, ParticleView *P)
   PetscCall(CellListBuild(&sim->cl, P->n, P->x, P->kind, sim->halo.nghost, sim->halo.ghost.x, sim->halo.ghost.kind));
   if (SimListing(&sim->par)) {
     PetscCall(CellListBuildPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
-    if (sim->par.wall == SPH_WALL_ADAMI) PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
+    if (sim->par.wall == SPH_WALL_ADAMI)
+      PetscCall(CellListBuildWallPairs(&sim->cl, PetscSqr((2.0 + sim->par.list_skin) * sim->par.h)));
   }
   PetscCall(SPHSlotsGather(&sim->slots, &sim->cl, P, &sim->halo.ghost));
   PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
@@ -78,7 +79,8 @@ static PetscErrorCode ListServes(Sim *sim, const PetscReal *x, PetscBool first, 
   PetscReal dmax;
 
   PetscFunctionBeginUser;
-  *serves = sim->cl.listed && sim->rates_valid && (!first || sim->list_age < sim->par.list_steps) ? PETSC_TRUE : PETSC_FALSE;
+  *serves =
+      sim->cl.listed && sim->rates_valid && (!first || sim->list_age < sim->par.list_steps) ? PETSC_TRUE : PETSC_FALSE;
   if (!*serves) PetscFunctionReturn(0);
   dmax = CellListMaxMove(&sim->cl, x);
   if (sim->size > 1) PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPIU_REAL, MPI_MAX, sim->comm));
@@ -126,8 +128,8 @@ static PetscErrorCode WallBodyForces(Sim *sim, PetscReal t, const PetscReal f[2]
   }
   for (PetscInt q = 0; q < P.n; q++) {
     PetscReal *w = &sim->fw[2 * q];
-    w[0] = f[0];
-    w[1] = f[1];
+    w[0]         = f[0];
+    w[1]         = f[1];
     if (P.kind[q] == SPH_KIND_MOVING) {
       PetscReal a[2];
       RigidMotionAcceleration(&rm[P.body[q]], &P.x[2 * q], a);
@@ -170,7 +172,8 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
     SPHSlotsRefresh(&sim->slots, &sim->cl, &P, &sim->halo.ghost);
     sim->nreused++;
     PetscCall(PetscLogEventEnd(SimLogEvents.celllist, 0, 0, 0, 0));
-  } else if (!sim->built) PetscCall(SimBuildNeighbours(sim, &P));
+  } else if (!sim->built)
+    PetscCall(SimBuildNeighbours(sim, &P));
   sim->built = PETSC_FALSE; /* the next evaluation finds the particles moved */
   PetscCall(SimRestoreParticles(sim, &P));
   PetscCall(PetscLogEventBegin(SimLogEvents.rates, 0, 0, 0, 0));
@@ -195,7 +198,8 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
     SPHFrameState st;
     PetscCall(sim->scene.frame(&sim->scene, &sim->par, t, &st));
     SPHAddBodyForces(&sim->slots, &sim->cl, f, &st);
-  } else SPHAddBodyForces(&sim->slots, &sim->cl, f, NULL);
+  } else
+    SPHAddBodyForces(&sim->slots, &sim->cl, f, NULL);
   PetscCall(PetscLogEventEnd(SimLogEvents.rates, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -206,9 +210,9 @@ static PetscErrorCode Evaluate(Sim *sim, PetscReal t, PetscBool first)
    mu and |a|^2: one division and two roots a rank rather than a particle, the same bits. */
 static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
 {
-  const CellList *cl = &sim->cl;
+  const CellList *cl   = &sim->cl;
   const SPHRate  *rate = sim->slots.rate;
-  const PetscReal h  = sim->par.h;
+  const PetscReal h    = sim->par.h;
   PetscReal       mu = 0, a2 = 0, loc[2] = {PETSC_MAX_REAL, -sim->work}, gl[2], glob;
 
   PetscFunctionBeginUser;
@@ -223,8 +227,11 @@ static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
   sim->work_sum += sim->work;
   sim->work_max_sum -= gl[1];
   glob = gl[0] * sim->par.cfl;
-  if (sim->par.nu > 0) glob = PetscMin(glob, 0.125 * h * h / sim->par.nu); /* the laminar term's diffusion limit (Morris et al. 1997) */
-  PetscCheck(glob > 0 && !PetscIsInfOrNanReal(glob), sim->comm, PETSC_ERR_FP, "Time step %g s at step %" PetscInt_FMT " is not positive and finite: the run has blown up", (double)glob, sim->step);
+  if (sim->par.nu > 0)
+    glob = PetscMin(glob, 0.125 * h * h / sim->par.nu); /* the laminar term's diffusion limit (Morris et al. 1997) */
+  PetscCheck(glob > 0 && !PetscIsInfOrNanReal(glob), sim->comm, PETSC_ERR_FP,
+             "Time step %g s at step %" PetscInt_FMT " is not positive and finite: the run has blown up", (double)glob,
+             sim->step);
   if (sim->par.tfinal > sim->t && sim->t + glob > sim->par.tfinal) glob = sim->par.tfinal - sim->t;
   *dt = glob;
   PetscFunctionReturn(0);
@@ -232,7 +239,10 @@ static PetscErrorCode PhaseTimeStep(Sim *sim, PetscReal *dt)
 
 /* Density of a non-fluid particle after an update: optionally never below rho0, DualSPHysics' rule that keeps
    boundaries from pulling fluid in by tension (beyond the seed; off by default). */
-static inline PetscReal BoundaryDensity(const SPHParams *par, PetscReal rho) { return par->boundary_clamp && rho < par->rho0 ? par->rho0 : rho; }
+static inline PetscReal BoundaryDensity(const SPHParams *par, PetscReal rho)
+{
+  return par->boundary_clamp && rho < par->rho0 ? par->rho0 : rho;
+}
 
 /* Eqs. 8 and 9 share one formula, q^{n+1/2} = q^n + dt/2 rate (gamma = 0), from the rates of the last evaluation:
    stage-n rates in the predictor, stage-n+1/2 rates in the corrector. Positions move with the velocity of the same
@@ -247,16 +257,17 @@ static PetscErrorCode HalfStep(Sim *sim, PetscReal dt, PetscBool corrector)
   PetscCall(SimGetParticles(sim, &P));
   for (PetscInt p = 0; p < P.n; p++) {
     const SPHRate *r = &rate[slot[p]];
-    P.rho[p] = sph_pc_half(sim->rho0[p], r->drho, 0.0, dt);
+    P.rho[p]         = sph_pc_half(sim->rho0[p], r->drho, 0.0, dt);
     if (P.kind[p] != SPH_KIND_FLUID) {
       P.rho[p] = BoundaryDensity(&sim->par, P.rho[p]);
       continue;
     }
-    const PetscReal vx = sph_pc_half(sim->v0[2 * p], r->ax, 0.0, dt), vy = sph_pc_half(sim->v0[2 * p + 1], r->ay, 0.0, dt);
-    P.x[2 * p]     = sph_pc_half(sim->x0[2 * p], corrector ? vx : sim->v0[2 * p], 0.0, dt);
-    P.x[2 * p + 1] = sph_pc_half(sim->x0[2 * p + 1], corrector ? vy : sim->v0[2 * p + 1], 0.0, dt);
-    P.v[2 * p]     = vx;
-    P.v[2 * p + 1] = vy;
+    const PetscReal vx = sph_pc_half(sim->v0[2 * p], r->ax, 0.0, dt),
+                    vy = sph_pc_half(sim->v0[2 * p + 1], r->ay, 0.0, dt);
+    P.x[2 * p]         = sph_pc_half(sim->x0[2 * p], corrector ? vx : sim->v0[2 * p], 0.0, dt);
+    P.x[2 * p + 1]     = sph_pc_half(sim->x0[2 * p + 1], corrector ? vy : sim->v0[2 * p + 1], 0.0, dt);
+    P.v[2 * p]         = vx;
+    P.v[2 * p + 1]     = vy;
   }
   PetscCall(SimRestoreParticles(sim, &P));
   PetscFunctionReturn(0);
@@ -347,7 +358,10 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
     if (P.kind[p] != SPH_KIND_FLUID) {
       P.rho[p] = BoundaryDensity(&sim->par, P.rho[p]);
       if (!PetscIsInfOrNanReal(P.rho[p])) continue;
-      if (*wcause < SPH_FAULT_NONFINITE) { *wcause = SPH_FAULT_NONFINITE; *worst = p; }
+      if (*wcause < SPH_FAULT_NONFINITE) {
+        *wcause = SPH_FAULT_NONFINITE;
+        *worst  = p;
+      }
       continue;
     }
     for (int d = 0; d < 2; d++) {
@@ -362,7 +376,9 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
     if (shift) { /* after eq. 10, so the scheme's x and v are those of eqs. 7-10; its move counts in the drift bound */
       const PetscReal *ss = &sim->slots.shift[SPH_SHIFT_SUMS * sim->cl.slot[p]];
       PetscReal        dr[2];
-      sph_shift_displacement(sim->par.shift, sim->par.h, PetscSqrtReal(P.v[2 * p] * P.v[2 * p] + P.v[2 * p + 1] * P.v[2 * p + 1]), dt, ss, sim->par.shift_fs, dr);
+      sph_shift_displacement(sim->par.shift, sim->par.h,
+                             PetscSqrtReal(P.v[2 * p] * P.v[2 * p] + P.v[2 * p + 1] * P.v[2 * p + 1]), dt, ss,
+                             sim->par.shift_fs, dr);
       P.x[2 * p] += dr[0];
       P.x[2 * p + 1] += dr[1];
       if (sim->par.shift_carry) sph_shift_carry(ss, dr, &P.v[2 * p], &P.v[2 * p + 1], &P.rho[p]);
@@ -372,14 +388,25 @@ static PetscErrorCode PhaseFinish(Sim *sim, PetscReal dt, PetscReal t1, PetscInt
       const PetscReal ox = P.x[2 * p], oy = P.x[2 * p + 1], ov[2] = {P.v[2 * p], P.v[2 * p + 1]};
       if (sph_guard_point(&guard, &P.x[2 * p], &P.v[2 * p])) {
         sim->nguarded++;
-        PetscCall(PetscInfo(NULL, "Wall guard at t = %.6g s: fluid particle %" PetscInt64_FMT " from (%.6g, %.6g) to (%.6g, %.6g) m, velocity (%.3g, %.3g) to (%.3g, %.3g) m/s, density %.6g\n", (double)t1, P.gid[p], (double)ox, (double)oy, (double)P.x[2 * p], (double)P.x[2 * p + 1], (double)ov[0], (double)ov[1], (double)P.v[2 * p], (double)P.v[2 * p + 1], (double)P.rho[p]));
+        PetscCall(
+            PetscInfo(NULL,
+                      "Wall guard at t = %.6g s: fluid particle %" PetscInt64_FMT
+                      " from (%.6g, %.6g) to (%.6g, %.6g) m, velocity (%.3g, %.3g) to (%.3g, %.3g) m/s, density %.6g\n",
+                      (double)t1, P.gid[p], (double)ox, (double)oy, (double)P.x[2 * p], (double)P.x[2 * p + 1],
+                      (double)ov[0], (double)ov[1], (double)P.v[2 * p], (double)P.v[2 * p + 1], (double)P.rho[p]));
       }
     }
     vmax2 = PetscMax(vmax2, P.v[2 * p] * P.v[2 * p] + P.v[2 * p + 1] * P.v[2 * p + 1]);
     {
-      const SPHHealth hs = sph_health(&sim->health, &P.x[2 * p], &P.v[2 * p], P.rho[p], 1, sc->leaked(sc, t1, P.x[2 * p], P.x[2 * p + 1]), sim->x0[2 * p + 1] >= sc->leak_top);
-      if (hs == SPH_LEFT_TOP) PetscCall(PushLeaver(sim, p));
-      else if (hs > *wcause) { *wcause = hs; *worst = p; }
+      const SPHHealth hs =
+          sph_health(&sim->health, &P.x[2 * p], &P.v[2 * p], P.rho[p], 1,
+                     sc->leaked(sc, t1, P.x[2 * p], P.x[2 * p + 1]), sim->x0[2 * p + 1] >= sc->leak_top);
+      if (hs == SPH_LEFT_TOP)
+        PetscCall(PushLeaver(sim, p));
+      else if (hs > *wcause) {
+        *wcause = hs;
+        *worst  = p;
+      }
     }
   }
   PetscCall(SimRestoreParticles(sim, &P));
@@ -395,20 +422,27 @@ static PetscErrorCode PhaseCheck(Sim *sim, PetscInt worst, SPHHealth cause, Pets
   PetscInt64 loc[2] = {0, sim->nleave}, glob[2];
 
   PetscFunctionBeginUser;
-  if (worst >= 0) loc[0] = ((PetscInt64)cause << 32) | (PetscInt64)sim->rank; /* most severe first, then the highest rank */
+  if (worst >= 0)
+    loc[0] = ((PetscInt64)cause << 32) | (PetscInt64)sim->rank; /* most severe first, then the highest rank */
   PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_INT64, MPI_MAX, sim->comm));
   if (glob[0]) {
-    const PetscMPIInt owner = (PetscMPIInt)(glob[0] & 0xffffffff);
+    const PetscMPIInt owner  = (PetscMPIInt)(glob[0] & 0xffffffff);
     PetscReal         rec[9] = {0};
     if (sim->rank == owner) {
       ParticleView P;
       PetscCall(SimGetParticles(sim, &P));
-      rec[0] = P.x[2 * worst]; rec[1] = P.x[2 * worst + 1]; rec[2] = P.v[2 * worst]; rec[3] = P.v[2 * worst + 1];
-      rec[4] = P.rho[worst]; rec[5] = (PetscReal)P.gid[worst]; rec[6] = (PetscReal)P.kind[worst];
+      rec[0] = P.x[2 * worst];
+      rec[1] = P.x[2 * worst + 1];
+      rec[2] = P.v[2 * worst];
+      rec[3] = P.v[2 * worst + 1];
+      rec[4] = P.rho[worst];
+      rec[5] = (PetscReal)P.gid[worst];
+      rec[6] = (PetscReal)P.kind[worst];
       PetscCall(SimRestoreParticles(sim, &P));
     }
     PetscCallMPI(MPI_Bcast(rec, 9, MPIU_REAL, owner, sim->comm));
-    sim->fault = (SimFault){(SPHHealth)(glob[0] >> 32), sim->step + 1, (PetscInt)rec[6], t1, {rec[0], rec[1]}, {rec[2], rec[3]}, rec[4], (PetscInt64)rec[5]};
+    sim->fault = (SimFault){(SPHHealth)(glob[0] >> 32), sim->step + 1,    (PetscInt)rec[6], t1,
+                            {rec[0], rec[1]},           {rec[2], rec[3]}, rec[4],           (PetscInt64)rec[5]};
   }
   if (glob[1]) {
     PetscInt removed;
@@ -447,15 +481,16 @@ PetscErrorCode SimStep(Sim *sim)
   SPHHealth       cause = SPH_HEALTHY;
 
   PetscFunctionBeginUser;
-  PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT, sim->fault.step);
+  PetscCheck(sim->fault.cause == SPH_HEALTHY, sim->comm, PETSC_ERR_ORDER, "SimStep after a failed step %" PetscInt_FMT,
+             sim->fault.step);
   PetscCall(PhaseMigrate(sim));
-  PetscCall(Evaluate(sim, t, PETSC_TRUE));    /* rates at stage n */
+  PetscCall(Evaluate(sim, t, PETSC_TRUE)); /* rates at stage n */
   PetscCall(PhaseTimeStep(sim, &dt));
-  PetscCall(PhasePredict(sim, dt));           /* eq. 8 */
+  PetscCall(PhasePredict(sim, dt)); /* eq. 8 */
   PetscCall(PhaseMoveBodies(sim, t + 0.5 * dt));
-  PetscCall(Evaluate(sim, t + 0.5 * dt, PETSC_FALSE)); /* rates at stage n+1/2 */
-  PetscCall(PhaseShiftSums(sim));             /* beyond the seed: -sph_shift */
-  PetscCall(PhaseCorrect(sim, dt));           /* eq. 9 */
+  PetscCall(Evaluate(sim, t + 0.5 * dt, PETSC_FALSE));     /* rates at stage n+1/2 */
+  PetscCall(PhaseShiftSums(sim));                          /* beyond the seed: -sph_shift */
+  PetscCall(PhaseCorrect(sim, dt));                        /* eq. 9 */
   PetscCall(PhaseFinish(sim, dt, t + dt, &worst, &cause)); /* eq. 10 */
   PetscCall(PhaseCheck(sim, worst, cause, t + dt));
   PetscCall(PhaseMoveBodies(sim, t + dt));
@@ -467,9 +502,9 @@ PetscErrorCode SimStep(Sim *sim)
 
 PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2])
 {
-  ParticleView    P;
-  const SPHRate  *rate;
-  PetscReal       loc[2 * SPH_MAX_BODIES];
+  ParticleView   P;
+  const SPHRate *rate;
+  PetscReal      loc[2 * SPH_MAX_BODIES];
 
   PetscFunctionBeginUser;
   if (!sim->rates_valid) PetscCall(Evaluate(sim, sim->t, PETSC_TRUE)); /* at t = 0, before the first step */
@@ -489,8 +524,8 @@ PetscErrorCode SimBodyForces(Sim *sim, PetscReal F[][2])
 
 PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len)
 {
-  const SimFault  *f   = &sim->fault;
-  const SPHParams *par = &sim->par;
+  const SimFault  *f    = &sim->fault;
+  const SPHParams *par  = &sim->par;
   const char      *what = "is fine";
   char             detail[128], advice[384], cfl[64];
 
@@ -504,8 +539,12 @@ PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len)
     break;
   case SPH_FAULT_DENSITY:
     what = "is compressed or stretched beyond the weakly compressible range";
-    PetscCall(PetscSNPrintf(detail, sizeof(detail), " (|rho/rho0 - 1| = %.3g > -sph_max_density_dev %g)", (double)PetscAbsReal(f->rho / par->rho0 - 1.0), (double)par->max_density_dev));
-    PetscCall(PetscSNPrintf(advice, sizeof(advice), "The time step is too large or the pressure too noisy: %s, raise the sound speed (-sph_bcoef, now %g) or add density diffusion (-sph_delta 0.1, now %g)", cfl, (double)par->bcoef, (double)par->delta));
+    PetscCall(PetscSNPrintf(detail, sizeof(detail), " (|rho/rho0 - 1| = %.3g > -sph_max_density_dev %g)",
+                            (double)PetscAbsReal(f->rho / par->rho0 - 1.0), (double)par->max_density_dev));
+    PetscCall(PetscSNPrintf(advice, sizeof(advice),
+                            "The time step is too large or the pressure too noisy: %s, raise the sound speed "
+                            "(-sph_bcoef, now %g) or add density diffusion (-sph_delta 0.1, now %g)",
+                            cfl, (double)par->bcoef, (double)par->delta));
     break;
   case SPH_FAULT_LEAK:
   case SPH_FAULT_OUTSIDE: {
@@ -513,14 +552,30 @@ PetscErrorCode SimFaultMessage(const Sim *sim, char *msg, size_t len)
        steps (0.15 a step in the stress test), while a slow one seeping in (0.003 a step in the dam break's late
        sloshing at dx 0.001 m) is not kept out by a smaller step (it failed sooner at -sph_cfl 0.2 than at 0.3) */
     const PetscReal move = PetscSqrtReal(f->v[0] * f->v[0] + f->v[1] * f->v[1]) * sim->dt / par->dx;
-    what = f->cause == SPH_FAULT_LEAK ? "went through a solid" : "left the cell grid through a wall, the bed or the roof";
+    what =
+        f->cause == SPH_FAULT_LEAK ? "went through a solid" : "left the cell grid through a wall, the bed or the roof";
     if (f->cause == SPH_FAULT_LEAK && move < 0.02)
-      PetscCall(PetscSNPrintf(advice, sizeof(advice), "Its last step moved it %.2g of a spacing, so a smaller time step will not keep it out: the walls' pressure, low where the water is shallow and slow, did not repel a slow particle%s", (double)move, par->wall_guard ? "" : "; the no-penetration guard (-sph_wall_guard, off in this run) keeps every particle out"));
-    else PetscCall(PetscSNPrintf(advice, sizeof(advice), "Particles penetrating the boundary mean the time step is too large (Dalrymple & Knio 2001): %s", cfl));
+      PetscCall(PetscSNPrintf(
+          advice, sizeof(advice),
+          "Its last step moved it %.2g of a spacing, so a smaller time step will not keep it out: the walls' pressure, "
+          "low where the water is shallow and slow, did not repel a slow particle%s",
+          (double)move,
+          par->wall_guard ? ""
+                          : "; the no-penetration guard (-sph_wall_guard, off in this run) keeps every particle out"));
+    else
+      PetscCall(PetscSNPrintf(
+          advice, sizeof(advice),
+          "Particles penetrating the boundary mean the time step is too large (Dalrymple & Knio 2001): %s", cfl));
   } break;
-  default: break;
+  default:
+    break;
   }
-  PetscCall(PetscSNPrintf(msg, len, "The run failed at step %" PetscInt_FMT ", t = %.6g s: %s particle %" PetscInt64_FMT " at (%.6g, %.6g) m, velocity (%.3g, %.3g) m/s, density %.6g kg/m^3, %s%s. %s.", f->step, (double)f->t, f->kind == SPH_KIND_FLUID ? "fluid" : "boundary", f->gid, (double)f->x[0], (double)f->x[1], (double)f->v[0], (double)f->v[1], (double)f->rho, what, detail, advice));
+  PetscCall(PetscSNPrintf(msg, len,
+                          "The run failed at step %" PetscInt_FMT ", t = %.6g s: %s particle %" PetscInt64_FMT
+                          " at (%.6g, %.6g) m, velocity (%.3g, %.3g) m/s, density %.6g kg/m^3, %s%s. %s.",
+                          f->step, (double)f->t, f->kind == SPH_KIND_FLUID ? "fluid" : "boundary", f->gid,
+                          (double)f->x[0], (double)f->x[1], (double)f->v[0], (double)f->v[1], (double)f->rho, what,
+                          detail, advice));
   PetscFunctionReturn(0);
 }
 

@@ -16,7 +16,7 @@
 #include "sph_files.h"
 
 #if !defined(PETSC_USE_REAL_DOUBLE)
-  #error "checkpoint.c writes PetscReal as double"
+#  error "checkpoint.c writes PetscReal as double"
 #endif
 
 #define CHECKPOINT_FORMAT "sphwave checkpoint 1"
@@ -38,14 +38,22 @@ PetscErrorCode CheckpointOptionsRead(MPI_Comm comm, const SPHParams *par, Checkp
   PetscCall(PetscMemzero(ck, sizeof(*ck)));
   PetscCall(PetscStrncpy(ck->dir, par->output_dir, sizeof(ck->dir)));
   PetscOptionsBegin(comm, NULL, "Checkpoint and restart", "sphwave");
-  PetscCall(PetscOptionsReal("-checkpoint_interval", "Simulated time between checkpoints (s); 0: none", "", ck->interval, &ck->interval, NULL));
-  PetscCall(PetscOptionsReal("-checkpoint_wall", "Wall-clock time between checkpoints (min); 0: none", "", ck->wall, &ck->wall, NULL));
-  PetscCall(PetscOptionsString("-checkpoint_dir", "Directory of checkpoint.h5 and checkpoint.prev.h5; default -output_dir", "", ck->dir, ck->dir, sizeof(ck->dir), NULL));
-  PetscCall(PetscOptionsString("-restart", "Continue the run of this checkpoint file (give the options the run was started with)", "", ck->restart, ck->restart, sizeof(ck->restart), NULL));
+  PetscCall(PetscOptionsReal("-checkpoint_interval", "Simulated time between checkpoints (s); 0: none", "",
+                             ck->interval, &ck->interval, NULL));
+  PetscCall(PetscOptionsReal("-checkpoint_wall", "Wall-clock time between checkpoints (min); 0: none", "", ck->wall,
+                             &ck->wall, NULL));
+  PetscCall(PetscOptionsString("-checkpoint_dir",
+                               "Directory of checkpoint.h5 and checkpoint.prev.h5; default -output_dir", "", ck->dir,
+                               ck->dir, sizeof(ck->dir), NULL));
+  PetscCall(PetscOptionsString("-restart",
+                               "Continue the run of this checkpoint file (give the options the run was started with)",
+                               "", ck->restart, ck->restart, sizeof(ck->restart), NULL));
   PetscOptionsEnd();
-  PetscCheck(ck->interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_interval %g must be >= 0 s", (double)ck->interval);
+  PetscCheck(ck->interval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_interval %g must be >= 0 s",
+             (double)ck->interval);
   PetscCheck(ck->wall >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_wall %g must be >= 0 min", (double)ck->wall);
-  PetscCheck(strlen(ck->dir) + 32 < sizeof(ck->dir), comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_dir %s is too long", ck->dir);
+  PetscCheck(strlen(ck->dir) + 32 < sizeof(ck->dir), comm, PETSC_ERR_ARG_OUTOFRANGE, "-checkpoint_dir %s is too long",
+             ck->dir);
   PetscCall(PetscTime(&ck->last));
   PetscFunctionReturn(0);
 }
@@ -57,29 +65,40 @@ static PetscErrorCode AttrWrite(hid_t loc, const char *name, hid_t type, hsize_t
 
   PetscFunctionBeginUser;
   H5CHK(s = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, NULL));
-  H5CHK(a = H5Acreate2(loc, name, type == H5T_NATIVE_DOUBLE ? H5T_IEEE_F64LE : H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT));
+  H5CHK(a = H5Acreate2(loc, name, type == H5T_NATIVE_DOUBLE ? H5T_IEEE_F64LE : H5T_STD_I64LE, s, H5P_DEFAULT,
+                       H5P_DEFAULT));
   H5CHK(H5Awrite(a, type, v));
   H5CHK(H5Aclose(a));
   H5CHK(H5Sclose(s));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode AttrReal(hid_t loc, const char *name, PetscReal v) { return AttrWrite(loc, name, H5T_NATIVE_DOUBLE, 1, &v); }
-static PetscErrorCode AttrInt(hid_t loc, const char *name, PetscInt64 v) { return AttrWrite(loc, name, H5T_NATIVE_INT64, 1, &v); }
+static PetscErrorCode AttrReal(hid_t loc, const char *name, PetscReal v)
+{
+  return AttrWrite(loc, name, H5T_NATIVE_DOUBLE, 1, &v);
+}
+static PetscErrorCode AttrInt(hid_t loc, const char *name, PetscInt64 v)
+{
+  return AttrWrite(loc, name, H5T_NATIVE_INT64, 1, &v);
+}
 
 /* Reads n values of attribute name; a missing one or one of another size means the file is not a checkpoint of
    this version. */
-static PetscErrorCode AttrRead(MPI_Comm comm, const char *file, hid_t loc, const char *name, hid_t type, hsize_t n, void *v)
+static PetscErrorCode AttrRead(MPI_Comm comm, const char *file, hid_t loc, const char *name, hid_t type, hsize_t n,
+                               void *v)
 {
   hid_t    a, s;
   hssize_t np;
 
   PetscFunctionBeginUser;
-  PetscCheck(H5Aexists(loc, name) > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint (no attribute %s)", file, name);
+  PetscCheck(H5Aexists(loc, name) > 0, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: not a sphwave checkpoint (no attribute %s)", file, name);
   H5CHK(a = H5Aopen(loc, name, H5P_DEFAULT));
   H5CHK(s = H5Aget_space(a));
   H5CHK(np = H5Sget_simple_extent_npoints(s));
-  PetscCheck((hsize_t)np == n, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: attribute %s has %lld values, expected %llu", file, name, (long long)np, (unsigned long long)n);
+  PetscCheck((hsize_t)np == n, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: attribute %s has %lld values, expected %llu", file, name, (long long)np,
+             (unsigned long long)n);
   H5CHK(H5Aread(a, type, v));
   H5CHK(H5Sclose(s));
   H5CHK(H5Aclose(a));
@@ -87,9 +106,10 @@ static PetscErrorCode AttrRead(MPI_Comm comm, const char *file, hid_t loc, const
 }
 
 /* Collective: dataset name of N rows of bs values; this rank writes rows [off, off + n) from buf. */
-static PetscErrorCode WriteRows(hid_t loc, hid_t dxpl, const char *name, hid_t ftype, hid_t mtype, hsize_t bs, hsize_t N, hsize_t off, hsize_t n, const void *buf)
+static PetscErrorCode WriteRows(hid_t loc, hid_t dxpl, const char *name, hid_t ftype, hid_t mtype, hsize_t bs,
+                                hsize_t N, hsize_t off, hsize_t n, const void *buf)
 {
-  const int rnk = bs > 1 ? 2 : 1;
+  const int rnk     = bs > 1 ? 2 : 1;
   hsize_t   dims[2] = {N, bs}, start[2] = {off, 0}, count[2] = {n, bs};
   hid_t     fs, ms, dcpl, ds;
   double    dummy = 0; /* H5Dwrite rejects NULL even with nothing selected */
@@ -100,12 +120,15 @@ static PetscErrorCode WriteRows(hid_t loc, hid_t dxpl, const char *name, hid_t f
   H5CHK(dcpl = H5Pcreate(H5P_DATASET_CREATE));
   H5CHK(H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER));
   H5CHK(ds = H5Dcreate2(loc, name, ftype, fs, H5P_DEFAULT, dcpl, H5P_DEFAULT));
-  if (n > 0) H5CHK(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
+  if (n > 0)
+    H5CHK(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
   else {
     H5CHK(H5Sselect_none(fs));
     H5CHK(H5Sselect_none(ms));
   }
-  if (N > 0) H5CHK(H5Dwrite(ds, mtype, ms, fs, dxpl, n > 0 && buf ? buf : (const void *)&dummy)); /* HDF5 1.10 fails on an empty dataset */
+  if (N > 0)
+    H5CHK(H5Dwrite(ds, mtype, ms, fs, dxpl,
+                   n > 0 && buf ? buf : (const void *)&dummy)); /* HDF5 1.10 fails on an empty dataset */
   H5CHK(H5Dclose(ds));
   H5CHK(H5Pclose(dcpl));
   H5CHK(H5Sclose(ms));
@@ -114,7 +137,8 @@ static PetscErrorCode WriteRows(hid_t loc, hid_t dxpl, const char *name, hid_t f
 }
 
 /* Collective: rows [off, off + n) of dataset name (bs values each) into buf; *N (may be NULL) gets its rows. */
-static PetscErrorCode ReadRows(MPI_Comm comm, const char *file, hid_t loc, hid_t dxpl, const char *name, hid_t mtype, hsize_t bs, hsize_t off, hsize_t n, void *buf, hsize_t *N)
+static PetscErrorCode ReadRows(MPI_Comm comm, const char *file, hid_t loc, hid_t dxpl, const char *name, hid_t mtype,
+                               hsize_t bs, hsize_t off, hsize_t n, void *buf, hsize_t *N)
 {
   hsize_t dims[2] = {0, 1}, start[2] = {off, 0}, count[2] = {n, bs};
   hid_t   fs, ms, ds;
@@ -122,17 +146,22 @@ static PetscErrorCode ReadRows(MPI_Comm comm, const char *file, hid_t loc, hid_t
   double  dummy;
 
   PetscFunctionBeginUser;
-  PetscCheck(H5Lexists(loc, name, H5P_DEFAULT) > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint (no dataset %s)", file, name);
+  PetscCheck(H5Lexists(loc, name, H5P_DEFAULT) > 0, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: not a sphwave checkpoint (no dataset %s)", file, name);
   H5CHK(ds = H5Dopen2(loc, name, H5P_DEFAULT));
   H5CHK(fs = H5Dget_space(ds));
   H5CHK(rnk = H5Sget_simple_extent_ndims(fs));
   H5CHK(H5Sget_simple_extent_dims(fs, dims, NULL));
-  PetscCheck((rnk == 1 && bs == 1) || (rnk == 2 && dims[1] == bs), comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: dataset %s has the wrong shape", file, name);
+  PetscCheck((rnk == 1 && bs == 1) || (rnk == 2 && dims[1] == bs), comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: dataset %s has the wrong shape", file, name);
   if (N) *N = dims[0];
   if (buf || n == 0) {
-    PetscCheck(off + n <= dims[0], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: dataset %s has %llu rows, fewer than %llu", file, name, (unsigned long long)dims[0], (unsigned long long)(off + n));
+    PetscCheck(off + n <= dims[0], PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "-restart %s: dataset %s has %llu rows, fewer than %llu", file, name, (unsigned long long)dims[0],
+               (unsigned long long)(off + n));
     H5CHK(ms = H5Screate_simple(rnk, count, NULL));
-    if (n > 0) H5CHK(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
+    if (n > 0)
+      H5CHK(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL));
     else {
       H5CHK(H5Sselect_none(fs));
       H5CHK(H5Sselect_none(ms));
@@ -154,7 +183,8 @@ static PetscErrorCode WriteText(MPI_Comm comm, hid_t loc, hid_t dxpl, const char
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Bcast(&len, 1, MPI_LONG_LONG, 0, comm));
-  PetscCall(WriteRows(loc, dxpl, name, H5T_NATIVE_CHAR, H5T_NATIVE_CHAR, 1, (hsize_t)len, 0, rank ? 0 : (hsize_t)len, text));
+  PetscCall(
+      WriteRows(loc, dxpl, name, H5T_NATIVE_CHAR, H5T_NATIVE_CHAR, 1, (hsize_t)len, 0, rank ? 0 : (hsize_t)len, text));
   PetscFunctionReturn(0);
 }
 
@@ -170,14 +200,16 @@ static PetscErrorCode ReadText(MPI_Comm comm, const char *file, hid_t loc, hid_t
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, const char *grids, const CheckpointOptions *ck, char *pathout, size_t pathlen)
+PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, const char *grids,
+                               const CheckpointOptions *ck, char *pathout, size_t pathlen)
 {
   ParticleView P;
-  char         path[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN], prev[PETSC_MAX_PATH_LEN], *opts, failed[PETSC_MAX_PATH_LEN] = "";
-  PetscInt64   nloc, off = 0, N, *slab;
-  PetscMPIInt  rank, size;
-  hid_t        fapl, f, g, dxpl;
-  int          err = 0;
+  char         path[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN], prev[PETSC_MAX_PATH_LEN], *opts,
+      failed[PETSC_MAX_PATH_LEN] = "";
+  PetscInt64  nloc, off = 0, N, *slab;
+  PetscMPIInt rank, size;
+  hid_t       fapl, f, g, dxpl;
+  int         err = 0;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -187,7 +219,8 @@ PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, 
   PetscCall(PetscSNPrintf(prev, sizeof(prev), "%s/checkpoint.prev.h5", ck->dir));
   if (rank == 0) err = SPHMakeDirs(ck->dir, failed, sizeof(failed));
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
-  PetscCheck(!err, comm, PETSC_ERR_FILE_OPEN, "-checkpoint_dir %s: cannot create the directory %s (%s)", ck->dir, failed, strerror(err));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_OPEN, "-checkpoint_dir %s: cannot create the directory %s (%s)", ck->dir,
+             failed, strerror(err));
 
   PetscCall(ParticlesGetView(sw, &P));
   nloc = P.n;
@@ -260,9 +293,11 @@ PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, 
   H5CHK(g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *fl = &SPHParticleFields[k];
-    const hid_t          ft = fl->type == PETSC_REAL ? H5T_IEEE_F64LE : (fl->type == PETSC_INT64 ? H5T_STD_I64LE : H5T_STD_I32LE);
+    const hid_t          ft =
+        fl->type == PETSC_REAL ? H5T_IEEE_F64LE : (fl->type == PETSC_INT64 ? H5T_STD_I64LE : H5T_STD_I32LE);
     if (!(fl->flags & SPH_FIELD_CHECKPOINT)) continue;
-    PetscCall(WriteRows(g, dxpl, fl->name, ft, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, ParticleFieldArray(&P, fl)));
+    PetscCall(WriteRows(g, dxpl, fl->name, ft, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)N, (hsize_t)off,
+                        (hsize_t)nloc, ParticleFieldArray(&P, fl)));
   }
   H5CHK(H5Gclose(g));
   PetscCall(ParticlesRestoreView(sw, &P));
@@ -282,17 +317,27 @@ PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, 
 /* Input errors for a checkpoint (of scene cs) that is not of this run's scene, naming what differs. */
 static PetscErrorCode CheckScene(MPI_Comm comm, const char *file, const CheckpointScene *cs, const CheckpointScene *now)
 {
-  const char *what[9] = {"domain x0", "domain y0", "domain x1", "domain y1", "tank x0", "tank y0", "tank x1", "tank y1", "-sph_dx"};
+  const char *what[9] = {"domain x0", "domain y0", "domain x1", "domain y1", "tank x0",
+                         "tank y0",   "tank x1",   "tank y1",   "-sph_dx"};
 
   PetscFunctionBeginUser;
-  PetscCheck(!strcmp(cs->name, now->name), comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint is of scene %s, this run's is %s: give the options the run was started with", file, cs->name, now->name);
+  PetscCheck(!strcmp(cs->name, now->name), comm, PETSC_ERR_USER_INPUT,
+             "-restart %s: the checkpoint is of scene %s, this run's is %s: give the options the run was started with",
+             file, cs->name, now->name);
   for (int k = 0; k < 9; k++)
-    PetscCheck(PetscAbsReal(cs->geometry[k] - now->geometry[k]) <= 1e-9 * PetscMax(1.0, PetscAbsReal(now->geometry[k])), comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint's %s is %g m, this run's %g m: give the options the run was started with", file, what[k], (double)cs->geometry[k], (double)now->geometry[k]);
-  PetscCheck(cs->laid[0] == now->laid[0] && cs->laid[1] == now->laid[1], comm, PETSC_ERR_USER_INPUT, "-restart %s: the checkpoint's run laid %lld fluid + %lld boundary particles, this run %lld + %lld: give the options the run was started with", file, (long long)cs->laid[0], (long long)cs->laid[1], (long long)now->laid[0], (long long)now->laid[1]);
+    PetscCheck(PetscAbsReal(cs->geometry[k] - now->geometry[k]) <= 1e-9 * PetscMax(1.0, PetscAbsReal(now->geometry[k])),
+               comm, PETSC_ERR_USER_INPUT,
+               "-restart %s: the checkpoint's %s is %g m, this run's %g m: give the options the run was started with",
+               file, what[k], (double)cs->geometry[k], (double)now->geometry[k]);
+  PetscCheck(cs->laid[0] == now->laid[0] && cs->laid[1] == now->laid[1], comm, PETSC_ERR_USER_INPUT,
+             "-restart %s: the checkpoint's run laid %lld fluid + %lld boundary particles, this run %lld + %lld: give "
+             "the options the run was started with",
+             file, (long long)cs->laid[0], (long long)cs->laid[1], (long long)now->laid[0], (long long)now->laid[1]);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointScene *scene, const PetscInt64 grid[4], DM sw, CheckpointState *st)
+PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointScene *scene, const PetscInt64 grid[4],
+                              DM sw, CheckpointState *st)
 {
   hid_t        fapl, f, g, dxpl;
   int          ok = 0;
@@ -317,18 +362,23 @@ PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointS
   H5CHK(H5Pclose(fapl));
   H5CHK(dxpl = H5Pcreate(H5P_DATASET_XFER));
   H5CHK(H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE));
-  PetscCheck(H5Aexists(f, "format") > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint", file);
+  PetscCheck(H5Aexists(f, "format") > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint",
+             file);
   { /* the format's version: a checkpoint of another layout is refused by name, not misread */
     char  fmt[64] = "";
     hid_t a, ty;
     H5CHK(a = H5Aopen(f, "format", H5P_DEFAULT));
     H5CHK(ty = H5Aget_type(a));
-    if (H5Tget_class(ty) == H5T_STRING && H5Tget_size(ty) < sizeof(fmt) && !H5Tis_variable_str(ty)) H5CHK(H5Aread(a, ty, fmt));
+    if (H5Tget_class(ty) == H5T_STRING && H5Tget_size(ty) < sizeof(fmt) && !H5Tis_variable_str(ty))
+      H5CHK(H5Aread(a, ty, fmt));
     H5CHK(H5Tclose(ty));
     H5CHK(H5Aclose(a));
-    PetscCheck(!strcmp(fmt, CHECKPOINT_FORMAT), comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: a checkpoint of format \"%s\", this sphwave reads \"%s\" only", file, fmt, CHECKPOINT_FORMAT);
+    PetscCheck(!strcmp(fmt, CHECKPOINT_FORMAT), comm, PETSC_ERR_FILE_UNEXPECTED,
+               "-restart %s: a checkpoint of format \"%s\", this sphwave reads \"%s\" only", file, fmt,
+               CHECKPOINT_FORMAT);
   }
-  PetscCheck(H5Lexists(f, "run", H5P_DEFAULT) > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: not a sphwave checkpoint (no /run)", file);
+  PetscCheck(H5Lexists(f, "run", H5P_DEFAULT) > 0, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: not a sphwave checkpoint (no /run)", file);
   H5CHK(g = H5Gopen2(f, "run", H5P_DEFAULT));
   PetscCall(ReadText(comm, file, g, dxpl, "scene", &text));
   PetscCall(PetscStrncpy(st->scene.name, text, sizeof(st->scene.name)));
@@ -342,14 +392,17 @@ PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointS
   PetscCall(AttrRead(comm, file, f, "imbalance_cut", H5T_NATIVE_DOUBLE, 1, &st->imbalance_cut));
   PetscCall(AttrRead(comm, file, f, "step", H5T_NATIVE_INT64, 1, &st->step));
   PetscCall(AttrRead(comm, file, f, "nremoved", H5T_NATIVE_INT64, 1, &st->nremoved));
-  if (H5Aexists(f, "nguarded") > 0) PetscCall(AttrRead(comm, file, f, "nguarded", H5T_NATIVE_INT64, 1, &st->nguarded)); /* not in earlier checkpoints */
+  if (H5Aexists(f, "nguarded") > 0)
+    PetscCall(AttrRead(comm, file, f, "nguarded", H5T_NATIVE_INT64, 1, &st->nguarded)); /* not in earlier checkpoints */
   PetscCall(AttrRead(comm, file, f, "nrebalance", H5T_NATIVE_INT64, 1, &st->nrebalance));
   PetscCall(AttrRead(comm, file, f, "migrations", H5T_NATIVE_INT64, 1, &st->migrations));
   PetscCall(AttrRead(comm, file, f, "migrate_force", H5T_NATIVE_INT64, 1, &st->migrate_force));
   PetscCall(AttrRead(comm, file, f, "ranks", H5T_NATIVE_INT64, 1, &st->ranks));
   PetscCall(AttrRead(comm, file, f, "grid", H5T_NATIVE_INT64, 4, st->grid));
   ncuts = st->grid[2] + st->grid[3] + 2;
-  PetscCheck(st->ranks >= 1 && st->grid[2] >= 1 && st->grid[3] >= 1 && ncuts <= CHECKPOINT_MAX_CUTS, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld ranks on a grid of %lld x %lld", file, (long long)st->ranks, (long long)st->grid[2], (long long)st->grid[3]);
+  PetscCheck(st->ranks >= 1 && st->grid[2] >= 1 && st->grid[3] >= 1 && ncuts <= CHECKPOINT_MAX_CUTS, comm,
+             PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld ranks on a grid of %lld x %lld", file, (long long)st->ranks,
+             (long long)st->grid[2], (long long)st->grid[3]);
   PetscCall(PetscMalloc1(st->ranks + 1, &slab));
   PetscCall(AttrRead(comm, file, f, "slab", H5T_NATIVE_INT64, (hsize_t)st->ranks + 1, slab));
   PetscCall(AttrRead(comm, file, f, "cuts", H5T_NATIVE_INT64, (hsize_t)ncuts, st->cuts));
@@ -364,19 +417,26 @@ PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointS
   rc->nsnap    = (PetscInt)nsnap;
   rc->restarts = (PetscInt)restarts;
   PetscCall(AttrRead(comm, file, f, "csv_count", H5T_NATIVE_INT64, 1, &ncsv));
-  PetscCheck(ncsv >= 0 && ncsv <= SPH_MAX_CSV, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld CSV files", file, (long long)ncsv);
+  PetscCheck(ncsv >= 0 && ncsv <= SPH_MAX_CSV, comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld CSV files", file,
+             (long long)ncsv);
   st->ncsv = (PetscInt)ncsv;
   if (ncsv) PetscCall(AttrRead(comm, file, f, "csv_bytes", H5T_NATIVE_INT64, (hsize_t)ncsv, st->csv_bytes));
   PetscCall(ReadText(comm, file, g, dxpl, "csv_names", &text));
-  PetscCheck(strlen(text) < sizeof(st->csv_names), comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: the CSV files' names are too long", file);
+  PetscCheck(strlen(text) < sizeof(st->csv_names), comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: the CSV files' names are too long", file);
   PetscCall(PetscStrncpy(st->csv_names, text, sizeof(st->csv_names)));
   PetscCall(PetscFree(text));
   PetscCall(ReadText(comm, file, g, dxpl, "xdmf_grids", &rc->grids));
   H5CHK(H5Gclose(g));
-  PetscCheck(slab[st->ranks] + st->nremoved == st->scene.laid[0] + st->scene.laid[1], comm, PETSC_ERR_FILE_UNEXPECTED, "-restart %s: %lld particles saved and %lld removed, but %lld laid", file, (long long)slab[st->ranks], (long long)st->nremoved, (long long)(st->scene.laid[0] + st->scene.laid[1]));
+  PetscCheck(slab[st->ranks] + st->nremoved == st->scene.laid[0] + st->scene.laid[1], comm, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: %lld particles saved and %lld removed, but %lld laid", file, (long long)slab[st->ranks],
+             (long long)st->nremoved, (long long)(st->scene.laid[0] + st->scene.laid[1]));
 
   /* the same rank grid over the same cells: each rank takes its own slab back, in its order */
-  st->same = st->ranks == size && st->grid[0] == grid[0] && st->grid[1] == grid[1] && st->grid[2] == grid[2] && st->grid[3] == grid[3] ? PETSC_TRUE : PETSC_FALSE;
+  st->same = st->ranks == size && st->grid[0] == grid[0] && st->grid[1] == grid[1] && st->grid[2] == grid[2] &&
+                     st->grid[3] == grid[3]
+                 ? PETSC_TRUE
+                 : PETSC_FALSE;
   if (st->same) {
     off = slab[rank];
     n   = slab[rank + 1] - off;
@@ -391,7 +451,8 @@ PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointS
   for (PetscInt k = 0; k < SPHParticleNumFields; k++) {
     const ParticleField *fl = &SPHParticleFields[k];
     if (!(fl->flags & SPH_FIELD_CHECKPOINT)) continue;
-    PetscCall(ReadRows(comm, file, g, dxpl, fl->name, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)off, (hsize_t)n, ParticleFieldArray(&P, fl), NULL));
+    PetscCall(ReadRows(comm, file, g, dxpl, fl->name, MemType(fl->type), (hsize_t)fl->bs, (hsize_t)off, (hsize_t)n,
+                       ParticleFieldArray(&P, fl), NULL));
   }
   PetscCall(ParticlesRestoreView(sw, &P));
   H5CHK(H5Gclose(g));

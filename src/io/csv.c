@@ -22,11 +22,13 @@ PetscErrorCode CSVResume(const char *names, PetscInt n, const long long *len)
   const char *s = names;
 
   PetscFunctionBeginUser;
-  PetscCheck(n <= SPH_MAX_CSV, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "The checkpoint names %" PetscInt_FMT " CSV files (at most %d)", n, SPH_MAX_CSV);
+  PetscCheck(n <= SPH_MAX_CSV, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "The checkpoint names %" PetscInt_FMT " CSV files (at most %d)", n, SPH_MAX_CSV);
   for (nresume = 0; nresume < n && s && *s; nresume++) {
     const char *e = strchr(s, '\n');
     size_t      l = e ? (size_t)(e - s) : strlen(s);
-    PetscCheck(l < sizeof(resume_name[0]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "A CSV name in the checkpoint is too long");
+    PetscCheck(l < sizeof(resume_name[0]), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "A CSV name in the checkpoint is too long");
     memcpy(resume_name[nresume], s, l);
     resume_name[nresume][l] = 0;
     resume_len[nresume]     = len[nresume];
@@ -39,11 +41,12 @@ PetscErrorCode CSVResume(const char *names, PetscInt n, const long long *len)
 PetscErrorCode CSVOpen(const char *dir, const char *name, const char *header, FILE **f, PetscBool *resumedp)
 {
   char      path[PETSC_MAX_PATH_LEN];
-  long long len = -1;
+  long long len   = -1;
   PetscBool fresh = PETSC_FALSE, *resumed = resumedp ? resumedp : &fresh;
 
   PetscFunctionBeginUser;
-  PetscCheck(nopen < SPH_MAX_CSV && strlen(name) < sizeof(open_csv[0].name), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Too many CSV files (%d) or too long a name: %s", SPH_MAX_CSV, name);
+  PetscCheck(nopen < SPH_MAX_CSV && strlen(name) < sizeof(open_csv[0].name), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "Too many CSV files (%d) or too long a name: %s", SPH_MAX_CSV, name);
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", dir, name));
   for (PetscInt k = 0; k < nresume; k++)
     if (!strcmp(resume_name[k], name)) len = resume_len[k];
@@ -51,11 +54,15 @@ PetscErrorCode CSVOpen(const char *dir, const char *name, const char *header, FI
   if (len >= 0) { /* rows written after the checkpoint by the interrupted run go */
     long long have;
     *f = fopen(path, "r+");
-    PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot continue %s from the checkpoint: %s", path, strerror(errno));
+    PetscCheck(*f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot continue %s from the checkpoint: %s", path,
+               strerror(errno));
     PetscCheck(fseek(*f, 0, SEEK_END) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "Cannot seek in %s", path);
     have = (long long)ftell(*f);
-    PetscCheck(have >= len, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "%s has %lld bytes, fewer than the %lld it had at the checkpoint: it is not this run's", path, have, len);
-    PetscCheck(ftruncate(fileno(*f), (off_t)len) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot cut %s back to its length at the checkpoint: %s", path, strerror(errno));
+    PetscCheck(have >= len, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s has %lld bytes, fewer than the %lld it had at the checkpoint: it is not this run's", path, have,
+               len);
+    PetscCheck(ftruncate(fileno(*f), (off_t)len) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE,
+               "Cannot cut %s back to its length at the checkpoint: %s", path, strerror(errno));
     PetscCheck(fseek(*f, (long)len, SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "Cannot seek in %s", path);
     *resumed = PETSC_TRUE;
   } else {
@@ -84,7 +91,8 @@ PetscErrorCode CSVLengths(PetscInt *n, const char *names[SPH_MAX_CSV], long long
 {
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < nopen; k++) {
-    PetscCheck(fflush(open_csv[k].f) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot write %s: %s", open_csv[k].name, strerror(errno));
+    PetscCheck(fflush(open_csv[k].f) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot write %s: %s",
+               open_csv[k].name, strerror(errno));
     names[k] = open_csv[k].name;
     len[k]   = (long long)ftell(open_csv[k].f);
   }

@@ -15,7 +15,10 @@ PetscErrorCode OutputCreate(MPI_Comm comm, const SPHParams *par, Output *out)
   PetscCall(SnapshotWriterCreate(comm, par->output_dir, &out->snap));
   if (out->rank == 0) {
     PetscBool resumed;
-    PetscCall(CSVOpen(par->output_dir, "diagnostics.csv", "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,leaked_particles,removed_particles,wall_guarded", &out->diag, &resumed));
+    PetscCall(CSVOpen(par->output_dir, "diagnostics.csv",
+                      "t_s,dt_s,steps,fluid_particles,kinetic_J_per_m,potential_J_per_m,max_speed_m_s,max_density_dev,"
+                      "leaked_particles,removed_particles,wall_guarded",
+                      &out->diag, &resumed));
     out->continued = resumed;
   }
   PetscFunctionReturn(0);
@@ -69,14 +72,16 @@ PetscErrorCode OutputSnapshot(Output *out, const ParticleView *P, const SPHParam
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *sc, PetscReal t, PetscReal dt, PetscInt step, PetscInt removed, PetscInt guarded)
+PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHParams *par, const Scene *sc, PetscReal t,
+                                 PetscReal dt, PetscInt step, PetscInt removed, PetscInt guarded)
 {
   PetscReal ls[5] = {0, 0, 0, 0, (PetscReal)guarded}, gs[5], lm[2] = {0, 0}, gm[2];
 
   PetscFunctionBeginUser;
   for (PetscInt p = 0; p < P->n; p++) {
     if (P->kind[p] != SPH_KIND_FLUID) continue;
-    const PetscReal x = P->x[2 * p], y = P->x[2 * p + 1], v2 = P->v[2 * p] * P->v[2 * p] + P->v[2 * p + 1] * P->v[2 * p + 1];
+    const PetscReal x = P->x[2 * p], y = P->x[2 * p + 1],
+                    v2 = P->v[2 * p] * P->v[2 * p] + P->v[2 * p + 1] * P->v[2 * p + 1];
     ls[0] += 1;
     ls[1] += 0.5 * P->m[p] * v2;
     ls[2] += P->m[p] * par->g * y;
@@ -87,7 +92,9 @@ PetscErrorCode OutputDiagnostics(Output *out, const ParticleView *P, const SPHPa
   PetscCallMPI(MPI_Allreduce(ls, gs, 5, MPIU_REAL, MPI_SUM, out->comm));
   PetscCallMPI(MPI_Allreduce(lm, gm, 2, MPIU_REAL, MPI_MAX, out->comm));
   if (out->diag) {
-    fprintf(out->diag, "%.8e,%.6e,%" PetscInt_FMT ",%.0f,%.10e,%.10e,%.6e,%.6e,%.0f,%" PetscInt_FMT ",%.0f\n", (double)t, (double)dt, step, (double)gs[0], (double)gs[1], (double)gs[2], (double)PetscSqrtReal(gm[0]), (double)gm[1], (double)gs[3], removed, (double)gs[4]);
+    fprintf(out->diag, "%.8e,%.6e,%" PetscInt_FMT ",%.0f,%.10e,%.10e,%.6e,%.6e,%.0f,%" PetscInt_FMT ",%.0f\n",
+            (double)t, (double)dt, step, (double)gs[0], (double)gs[1], (double)gs[2], (double)PetscSqrtReal(gm[0]),
+            (double)gm[1], (double)gs[3], removed, (double)gs[4]);
     fflush(out->diag);
   }
   PetscFunctionReturn(0);
@@ -113,11 +120,21 @@ static void JsonParameters(FILE *f, const SPHParams *par)
     const void          *v = (const char *)par + e->offset;
     fprintf(f, "%s\"%s\": ", k ? ", " : "", e->key);
     switch (e->type) {
-    case SPH_PARAM_REAL: fprintf(f, "%.10g", (double)*(const PetscReal *)v); break;
-    case SPH_PARAM_INT: fprintf(f, "%" PetscInt_FMT, *(const PetscInt *)v); break;
-    case SPH_PARAM_BOOL: fprintf(f, "%s", *(const PetscBool *)v ? "true" : "false"); break;
-    case SPH_PARAM_STRING: JsonString(f, (const char *)v); break;
-    case SPH_PARAM_ENUM: JsonString(f, e->names[*(const PetscInt *)v]); break;
+    case SPH_PARAM_REAL:
+      fprintf(f, "%.10g", (double)*(const PetscReal *)v);
+      break;
+    case SPH_PARAM_INT:
+      fprintf(f, "%" PetscInt_FMT, *(const PetscInt *)v);
+      break;
+    case SPH_PARAM_BOOL:
+      fprintf(f, "%s", *(const PetscBool *)v ? "true" : "false");
+      break;
+    case SPH_PARAM_STRING:
+      JsonString(f, (const char *)v);
+      break;
+    case SPH_PARAM_ENUM:
+      JsonString(f, e->names[*(const PetscInt *)v]);
+      break;
     }
   }
   fputc('}', f);
@@ -135,22 +152,41 @@ PetscErrorCode OutputSummary(const Output *out, const SPHParams *par, const RunS
     PetscCall(PetscSNPrintf(path, sizeof(path), "%s/summary.json", par->output_dir));
     f = fopen(path, "w");
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path);
-    fprintf(f, "{\n  \"scene\": \"%s\",\n  \"ranks\": %d,\n  \"fluid_particles\": %" PetscInt_FMT ",\n  \"boundary_particles\": %" PetscInt_FMT ",\n", s->scene, (int)s->ranks, s->nfluid, s->nbound);
+    fprintf(f,
+            "{\n  \"scene\": \"%s\",\n  \"ranks\": %d,\n  \"fluid_particles\": %" PetscInt_FMT
+            ",\n  \"boundary_particles\": %" PetscInt_FMT ",\n",
+            s->scene, (int)s->ranks, s->nfluid, s->nbound);
     fprintf(f, "  \"restarts\": %" PetscInt_FMT ",\n  \"wall_guarded\": %" PetscInt_FMT ",\n", s->restarts, s->guarded);
     if (s->stopped) {
       fprintf(f, "  \"stopped\": ");
       JsonString(f, s->stopped);
       fprintf(f, ",\n");
     }
-    fprintf(f, "  \"steps\": %" PetscInt_FMT ",\n  \"migrations\": %" PetscInt_FMT ",\n  \"rebalances\": %" PetscInt_FMT ",\n  \"t_final_s\": %.10g,\n  \"wall_seconds\": %.6g,\n", s->steps, s->migrations, s->rebalances, (double)s->t, (double)s->wall);
-    fprintf(f, "  \"fluid_particle_steps_per_second\": %.6g,\n", s->wall > 0 ? (double)s->nfluid * (double)s->steps / (double)s->wall : 0.0);
-    fprintf(f, "  \"candidate_pairs\": %lld,\n  \"pairs_within_2h\": %lld,\n  \"candidates_per_pair\": %.4g,\n", (long long)s->candidates, (long long)s->within, s->within > 0 ? (double)s->candidates / (double)s->within : 0.0);
-    fprintf(f, "  \"pair_list_reuses\": %" PetscInt_FMT ",\n  \"pair_sums\": \"%s\",\n", s->list_reuses, s->pair_sums ? s->pair_sums : "");
-    fprintf(f, "  \"ghosts\": %lld,\n  \"ghosts_max_rank\": %lld,\n  \"ghost_record_bytes\": %" PetscInt_FMT ",\n  \"ghost_refresh_bytes\": %" PetscInt_FMT ",\n", (long long)s->ghosts, (long long)s->ghosts_max, s->ghost_record, s->ghost_refresh);
-    fprintf(f, "  \"imbalance_pairs_max_over_mean\": %.4g,\n  \"imbalance_particles_max_over_mean\": %.4g,\n  \"imbalance_work_over_run\": %.4g,\n", (double)s->imbalance_pairs, (double)s->imbalance_particles, (double)s->imbalance_work_run);
+    fprintf(f,
+            "  \"steps\": %" PetscInt_FMT ",\n  \"migrations\": %" PetscInt_FMT ",\n  \"rebalances\": %" PetscInt_FMT
+            ",\n  \"t_final_s\": %.10g,\n  \"wall_seconds\": %.6g,\n",
+            s->steps, s->migrations, s->rebalances, (double)s->t, (double)s->wall);
+    fprintf(f, "  \"fluid_particle_steps_per_second\": %.6g,\n",
+            s->wall > 0 ? (double)s->nfluid * (double)s->steps / (double)s->wall : 0.0);
+    fprintf(f, "  \"candidate_pairs\": %lld,\n  \"pairs_within_2h\": %lld,\n  \"candidates_per_pair\": %.4g,\n",
+            (long long)s->candidates, (long long)s->within,
+            s->within > 0 ? (double)s->candidates / (double)s->within : 0.0);
+    fprintf(f, "  \"pair_list_reuses\": %" PetscInt_FMT ",\n  \"pair_sums\": \"%s\",\n", s->list_reuses,
+            s->pair_sums ? s->pair_sums : "");
+    fprintf(f,
+            "  \"ghosts\": %lld,\n  \"ghosts_max_rank\": %lld,\n  \"ghost_record_bytes\": %" PetscInt_FMT
+            ",\n  \"ghost_refresh_bytes\": %" PetscInt_FMT ",\n",
+            (long long)s->ghosts, (long long)s->ghosts_max, s->ghost_record, s->ghost_refresh);
+    fprintf(f,
+            "  \"imbalance_pairs_max_over_mean\": %.4g,\n  \"imbalance_particles_max_over_mean\": %.4g,\n  "
+            "\"imbalance_work_over_run\": %.4g,\n",
+            (double)s->imbalance_pairs, (double)s->imbalance_particles, (double)s->imbalance_work_run);
     fprintf(f, "  \"parameters\": ");
     JsonParameters(f, par);
-    fprintf(f, ",\n  \"cell_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n  \"rank_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n", s->cells[0], s->cells[1], s->rank_grid[0], s->rank_grid[1]);
+    fprintf(f,
+            ",\n  \"cell_grid\": [%" PetscInt_FMT ", %" PetscInt_FMT "],\n  \"rank_grid\": [%" PetscInt_FMT
+            ", %" PetscInt_FMT "],\n",
+            s->cells[0], s->cells[1], s->rank_grid[0], s->rank_grid[1]);
     if (s->failure) {
       fprintf(f, "  \"failure\": ");
       JsonString(f, s->failure);

@@ -18,19 +18,36 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   pr->ngauge    = SPH_MAX_GAUGES;
   pr->nprobe    = 2 * SPH_MAX_GAUGES;
   PetscOptionsBegin(pr->comm, NULL, "Measurements (CSV in -output_dir)", "sphwave");
-  PetscCall(PetscOptionsReal("-measure_interval", "Simulated time between samples of gauges, probes, forces, run-up and paddle (s); default: the diagnostics interval", "", pr->interval, &pr->interval, NULL));
-  SPHOptionsRealList("-gauge_x", "Wave gauges: free-surface elevation above the still water at these x (m), comma-separated", pr->gx, &pr->ngauge, &set);
+  PetscCall(PetscOptionsReal("-measure_interval",
+                             "Simulated time between samples of gauges, probes, forces, run-up and paddle (s); "
+                             "default: the diagnostics interval",
+                             "", pr->interval, &pr->interval, NULL));
+  SPHOptionsRealList("-gauge_x",
+                     "Wave gauges: free-surface elevation above the still water at these x (m), comma-separated",
+                     pr->gx, &pr->ngauge, &set);
   if (!set) pr->ngauge = 0;
-  SPHOptionsRealList("-probe_xy", "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure extrapolated to the point along the body force, so a probe on a wall, the bed or a body (corners too) reads what the surface feels", pr->pxy, &pr->nprobe, &set);
+  SPHOptionsRealList(
+      "-probe_xy",
+      "Pressure probes at x1,y1,x2,y2,... (m): kernel-weighted fluid pressure extrapolated to the point along the body "
+      "force, so a probe on a wall, the bed or a body (corners too) reads what the surface feels",
+      pr->pxy, &pr->nprobe, &set);
   if (!set) pr->nprobe = 0;
   PetscOptionsEnd();
-  PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s", (double)pr->interval);
-  PetscCheck(pr->nprobe % 2 == 0, pr->comm, PETSC_ERR_ARG_WRONG, "-probe_xy takes x,y pairs (m); got %" PetscInt_FMT " numbers", pr->nprobe);
+  PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s",
+             (double)pr->interval);
+  PetscCheck(pr->nprobe % 2 == 0, pr->comm, PETSC_ERR_ARG_WRONG,
+             "-probe_xy takes x,y pairs (m); got %" PetscInt_FMT " numbers", pr->nprobe);
   pr->nprobe /= 2;
   for (PetscInt q = 0; q < pr->nprobe; q++)
-    PetscCheck(pr->pxy[2 * q] >= sc->lo[0] && pr->pxy[2 * q] <= sc->hi[0] && pr->pxy[2 * q + 1] >= sc->lo[1] && pr->pxy[2 * q + 1] <= sc->hi[1], pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-probe_xy point %" PetscInt_FMT " (%g, %g) m is outside the domain [%g, %g] x [%g, %g] m", q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], (double)sc->lo[0], (double)sc->hi[0], (double)sc->lo[1], (double)sc->hi[1]);
+    PetscCheck(pr->pxy[2 * q] >= sc->lo[0] && pr->pxy[2 * q] <= sc->hi[0] && pr->pxy[2 * q + 1] >= sc->lo[1] &&
+                   pr->pxy[2 * q + 1] <= sc->hi[1],
+               pr->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-probe_xy point %" PetscInt_FMT " (%g, %g) m is outside the domain [%g, %g] x [%g, %g] m", q + 1,
+               (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], (double)sc->lo[0], (double)sc->hi[0],
+               (double)sc->lo[1], (double)sc->hi[1]);
   for (PetscInt g = 0; g < pr->ngauge; g++)
-    PetscCheck(pr->gx[g] > sc->lo[0] && pr->gx[g] < sc->hi[0], pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-gauge_x %g is outside the domain (%g, %g) m", (double)pr->gx[g], (double)sc->lo[0], (double)sc->hi[0]);
+    PetscCheck(pr->gx[g] > sc->lo[0] && pr->gx[g] < sc->hi[0], pr->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-gauge_x %g is outside the domain (%g, %g) m", (double)pr->gx[g], (double)sc->lo[0], (double)sc->hi[0]);
   if (pr->ngauge) {
     pr->dy = 0.25 * par->dx;
     pr->y0 = sc->lo[1];
@@ -52,14 +69,27 @@ static PetscErrorCode ProbesLocate(Probes *pr, const ParticleView *P, const SPHP
     } loc = {PETSC_MAX_REAL, -2}, glob;
     for (PetscInt p = 0; p < P->n; p++) {
       if (P->kind[p] == SPH_KIND_FLUID) continue;
-      const double d = PetscSqrtReal(PetscSqr(P->x[2 * p] - pr->pxy[2 * q]) + PetscSqr(P->x[2 * p + 1] - pr->pxy[2 * q + 1]));
-      if (d < loc.d) { loc.d = d; loc.body = (int)P->body[p]; }
+      const double d =
+          PetscSqrtReal(PetscSqr(P->x[2 * p] - pr->pxy[2 * q]) + PetscSqr(P->x[2 * p + 1] - pr->pxy[2 * q + 1]));
+      if (d < loc.d) {
+        loc.d    = d;
+        loc.body = (int)P->body[p];
+      }
     }
     PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MINLOC, pr->comm));
     if (f) {
-      const char *name = glob.body >= 0 ? sc->body[glob.body].name : (glob.body == SPH_NO_BODY ? "tank wall or bed" : "no solid");
-      if (glob.d <= par->dx) fprintf(f, "# probe %" PetscInt_FMT " at x %.6g y %.6g m: on the surface of the %s (nearest boundary particle %.3g m away)\n", q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], name, glob.d);
-      else fprintf(f, "# probe %" PetscInt_FMT " at x %.6g y %.6g m: in the fluid region, %.3g m from the nearest solid (%s)\n", q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], glob.d, name);
+      const char *name =
+          glob.body >= 0 ? sc->body[glob.body].name : (glob.body == SPH_NO_BODY ? "tank wall or bed" : "no solid");
+      if (glob.d <= par->dx)
+        fprintf(f,
+                "# probe %" PetscInt_FMT
+                " at x %.6g y %.6g m: on the surface of the %s (nearest boundary particle %.3g m away)\n",
+                q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], name, glob.d);
+      else
+        fprintf(f,
+                "# probe %" PetscInt_FMT
+                " at x %.6g y %.6g m: in the fluid region, %.3g m from the nearest solid (%s)\n",
+                q + 1, (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1], glob.d, name);
     }
   }
   PetscFunctionReturn(0);
@@ -72,13 +102,17 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
   PetscFunctionBeginUser;
   PetscCall(ProbesSetFromOptions(comm, par, sc, pr));
   if (pr->nprobe && !pr->rank) {
-    PetscCall(CSVOpen(par->output_dir, "probes.csv", "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry", &pr->fp, &resumed));
+    PetscCall(CSVOpen(par->output_dir, "probes.csv",
+                      "# pressure (Pa) of the fluid within 2h, kernel-weighted and extrapolated to each probe along "
+                      "the body force: p_j + rho_j f.(r_probe - r_j); 0 where dry",
+                      &pr->fp, &resumed));
   }
   if (pr->nprobe) PetscCall(ProbesLocate(pr, P, par, sc, resumed ? NULL : pr->fp));
   if (pr->rank) PetscFunctionReturn(0);
   if (pr->nprobe && !resumed) {
     fprintf(pr->fp, "t_s");
-    for (PetscInt q = 0; q < pr->nprobe; q++) fprintf(pr->fp, ",p_Pa_at_x_%.6g_y_%.6g_m", (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1]);
+    for (PetscInt q = 0; q < pr->nprobe; q++)
+      fprintf(pr->fp, ",p_Pa_at_x_%.6g_y_%.6g_m", (double)pr->pxy[2 * q], (double)pr->pxy[2 * q + 1]);
     fprintf(pr->fp, "\n");
   }
   if (pr->ngauge) {
@@ -90,7 +124,9 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     }
     PetscCall(CSVOpen(par->output_dir, "gauges_top.csv", NULL, &pr->ft, &resumed));
     if (!resumed) {
-      fprintf(pr->ft, "# the same gauges by the top (centre + dx/2) of the highest fluid particle within a spacing of the gauge's vertical, above still water (PySPH's sloshing convention; a drop above the water counts)\nt_s");
+      fprintf(pr->ft,
+              "# the same gauges by the top (centre + dx/2) of the highest fluid particle within a spacing of the "
+              "gauge's vertical, above still water (PySPH's sloshing convention; a drop above the water counts)\nt_s");
       for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->ft, ",top_m_at_x_%.6g_m", (double)pr->gx[g]);
       fprintf(pr->ft, "\n");
     }
@@ -99,7 +135,8 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     PetscCall(CSVOpen(par->output_dir, "forces.csv", NULL, &pr->ff, &resumed));
     if (!resumed) {
       fprintf(pr->ff, "t_s");
-      for (PetscInt b = 0; b < sc->nbody; b++) fprintf(pr->ff, ",Fx_%s_N_per_m,Fy_%s_N_per_m", sc->body[b].name, sc->body[b].name);
+      for (PetscInt b = 0; b < sc->nbody; b++)
+        fprintf(pr->ff, ",Fx_%s_N_per_m,Fy_%s_N_per_m", sc->body[b].name, sc->body[b].name);
       fprintf(pr->ff, "\n");
     }
   }
@@ -138,13 +175,14 @@ static PetscReal GaugeSurface(const PetscReal *phi, PetscInt ny, PetscReal y0, P
   return y0 + (k + (phi[k] - 0.5) / (phi[k] - phi[k + 1])) * dy;
 }
 
-PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParams *par, Scene *sc, PetscReal t, const PetscReal f[2], const PetscReal F[][2])
+PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParams *par, Scene *sc, PetscReal t,
+                            const PetscReal f[2], const PetscReal F[][2])
 {
   const ParticleView P = *view;
-  const PetscReal h = par->h, rc = 2.0 * h;
-  PetscReal       pl[2 * SPH_MAX_GAUGES], pg[2 * SPH_MAX_GAUGES], rl[2] = {-PETSC_MAX_REAL, 0}, rg[2];
-  PetscReal       top[SPH_MAX_GAUGES]; /* the highest fluid particle within a spacing of each gauge's vertical */
-  PetscReal       sh[2] = {0, 0}; /* the instruments ride with a tank that moves */
+  const PetscReal    h = par->h, rc = 2.0 * h;
+  PetscReal          pl[2 * SPH_MAX_GAUGES], pg[2 * SPH_MAX_GAUGES], rl[2] = {-PETSC_MAX_REAL, 0}, rg[2];
+  PetscReal          top[SPH_MAX_GAUGES]; /* the highest fluid particle within a spacing of each gauge's vertical */
+  PetscReal          sh[2] = {0, 0};      /* the instruments ride with a tank that moves */
 
   PetscFunctionBeginUser;
   if (sc->carry) sc->carry(sc, t, sh);
@@ -173,17 +211,24 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
       {
         /* hydrostatic extrapolation from the particle to the probe (Adami et al. 2012 extrapolate to walls so) */
         const PetscReal w = V * sph_kern_w((int)par->kernel, PetscSqrtReal(r2), h);
-        pl[2 * q] += w * (sph_eos_pressure(P.rho[p], par->rho0, par->B, par->gamma) - P.rho[p] * (f[0] * ex + f[1] * ey));
+        pl[2 * q] +=
+            w * (sph_eos_pressure(P.rho[p], par->rho0, par->B, par->gamma) - P.rho[p] * (f[0] * ex + f[1] * ey));
         pl[2 * q + 1] += w;
       }
     }
     if (sc->has_beach && x >= sc->beach_toe) { /* wet layer: within two spacings of the slope */
       const PetscReal s = sc->beach_slope, dn = (y - (x - sc->beach_toe) * s) / PetscSqrtReal(1.0 + s * s);
-      if (dn <= 2.0 * par->dx && y > rl[0]) { rl[0] = y; rl[1] = x; }
+      if (dn <= 2.0 * par->dx && y > rl[0]) {
+        rl[0] = y;
+        rl[1] = x;
+      }
     }
   }
-  if (pr->ngauge) PetscCallMPI(MPI_Reduce(pr->phi, pr->phig, (PetscMPIInt)(pr->ngauge * pr->ny), MPIU_REAL, MPI_SUM, 0, pr->comm));
-  if (pr->ngauge) PetscCallMPI(MPI_Reduce(pr->rank ? top : MPI_IN_PLACE, top, (PetscMPIInt)pr->ngauge, MPIU_REAL, MPI_MAX, 0, pr->comm));
+  if (pr->ngauge)
+    PetscCallMPI(MPI_Reduce(pr->phi, pr->phig, (PetscMPIInt)(pr->ngauge * pr->ny), MPIU_REAL, MPI_SUM, 0, pr->comm));
+  if (pr->ngauge)
+    PetscCallMPI(
+        MPI_Reduce(pr->rank ? top : MPI_IN_PLACE, top, (PetscMPIInt)pr->ngauge, MPIU_REAL, MPI_MAX, 0, pr->comm));
   if (pr->nprobe) PetscCallMPI(MPI_Reduce(pl, pg, (PetscMPIInt)(2 * pr->nprobe), MPIU_REAL, MPI_SUM, 0, pr->comm));
   if (sc->has_beach) { /* highest wet point, then its x (largest x among ranks that hold it) */
     PetscCallMPI(MPI_Allreduce(&rl[0], &rg[0], 1, MPIU_REAL, MPI_MAX, pr->comm));
@@ -193,20 +238,24 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
   if (pr->rank) PetscFunctionReturn(0);
   if (pr->fg) {
     fprintf(pr->fg, "%.8e", (double)t);
-    for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->fg, ",%.10e", (double)(GaugeSurface(&pr->phig[g * pr->ny], pr->ny, pr->y0, pr->dy) - sc->still_level));
+    for (PetscInt g = 0; g < pr->ngauge; g++)
+      fprintf(pr->fg, ",%.10e",
+              (double)(GaugeSurface(&pr->phig[g * pr->ny], pr->ny, pr->y0, pr->dy) - sc->still_level));
     fprintf(pr->fg, "\n");
     fflush(pr->fg);
   }
   if (pr->ft) { /* NaN where no particle is within the band */
     fprintf(pr->ft, "%.8e", (double)t);
-    for (PetscInt g = 0; g < pr->ngauge; g++) fprintf(pr->ft, ",%.10e", top[g] > -PETSC_MAX_REAL ? (double)(top[g] + 0.5 * par->dx - sc->still_level) : NAN);
+    for (PetscInt g = 0; g < pr->ngauge; g++)
+      fprintf(pr->ft, ",%.10e", top[g] > -PETSC_MAX_REAL ? (double)(top[g] + 0.5 * par->dx - sc->still_level) : NAN);
     fprintf(pr->ft, "\n");
     fflush(pr->ft);
   }
   if (pr->fp) {
     fprintf(pr->fp, "%.8e", (double)t);
     /* a probe that sees less than a tenth of a full kernel of fluid is dry */
-    for (PetscInt q = 0; q < pr->nprobe; q++) fprintf(pr->fp, ",%.10e", pg[2 * q + 1] > 0.1 ? (double)(pg[2 * q] / pg[2 * q + 1]) : 0.0);
+    for (PetscInt q = 0; q < pr->nprobe; q++)
+      fprintf(pr->fp, ",%.10e", pg[2 * q + 1] > 0.1 ? (double)(pg[2 * q] / pg[2 * q + 1]) : 0.0);
     fprintf(pr->fp, "\n");
     fflush(pr->fp);
   }
@@ -226,7 +275,9 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
   if (pr->fw) {
     PetscReal X, V;
     PetscCall(sc->paddle(sc, t, &X, &V));
-    fprintf(pr->fw, "%.8e,%.10e,%.10e,%.10e,%.10e\n", (double)t, (double)X, (double)V, sc->paddle_body >= 0 ? (double)F[sc->paddle_body][0] : 0.0, sc->paddle_body >= 0 ? (double)F[sc->paddle_body][1] : 0.0);
+    fprintf(pr->fw, "%.8e,%.10e,%.10e,%.10e,%.10e\n", (double)t, (double)X, (double)V,
+            sc->paddle_body >= 0 ? (double)F[sc->paddle_body][0] : 0.0,
+            sc->paddle_body >= 0 ? (double)F[sc->paddle_body][1] : 0.0);
     fflush(pr->fw);
   }
   PetscFunctionReturn(0);

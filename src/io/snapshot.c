@@ -16,9 +16,8 @@
 #include <sys/types.h>
 
 #if !defined(H5_HAVE_PARALLEL)
-  #error "snapshot.c needs a parallel HDF5 build (libhdf5-openmpi-dev)"
+#  error "snapshot.c needs a parallel HDF5 build (libhdf5-openmpi-dev)"
 #endif
-
 
 #define XMF_NAME "sphwave.xmf"
 
@@ -106,31 +105,43 @@ static PetscErrorCode WriteXmfFile(SnapshotWriter w)
     (void)remove(tmp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Error writing %s", tmp);
   }
-  PetscCheck(rename(tmp, path) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "rename(%s, %s) failed: %s", tmp, path, strerror(errno));
+  PetscCheck(rename(tmp, path) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "rename(%s, %s) failed: %s", tmp, path,
+             strerror(errno));
   PetscFunctionReturn(0);
 }
 
 /* Rank 0: append the <Grid> of one snapshot to the in-memory collection. */
-static PetscErrorCode GridsAddSnapshot(SnapshotWriter w, const char h5name[], const char grp[], double time, long long N, const SnapshotData *d)
+static PetscErrorCode GridsAddSnapshot(SnapshotWriter w, const char h5name[], const char grp[], double time,
+                                       long long N, const SnapshotData *d)
 {
   PetscFunctionBeginUser;
   PetscCall(GridsAppend(w, "   <Grid Name=\"%s\" GridType=\"Uniform\">\n", grp + 1));
   PetscCall(GridsAppend(w, "    <Time Value=\"%.17g\"/>\n", time));
-  /* SWIFT and the Xdmf library write both NumberOfElements and Dimensions for Polyvertex; readers differ in which they use. */
-  PetscCall(GridsAppend(w, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" Dimensions=\"%lld\"/>\n", N, N));
+  /* SWIFT and the Xdmf library write both NumberOfElements and Dimensions for Polyvertex; readers differ in which they
+   * use. */
+  PetscCall(GridsAppend(
+      w, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" Dimensions=\"%lld\"/>\n", N, N));
   PetscCall(GridsAppend(w, "    <Geometry GeometryType=\"XYZ\">\n"));
-  PetscCall(GridsAppend(w, "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/Coordinates</DataItem>\n", N, h5name, grp));
+  PetscCall(GridsAppend(w,
+                        "     <DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" "
+                        "Format=\"HDF\">%s:%s/Coordinates</DataItem>\n",
+                        N, h5name, grp));
   PetscCall(GridsAppend(w, "    </Geometry>\n"));
   for (PetscInt i = 0; i <= d->nfield; i++) { /* the fields, then Rank */
-    const char     *name  = i < d->nfield ? d->field[i].name : "Rank";
-    const PetscBool vec   = i < d->nfield && d->field[i].bs > 1;
-    const PetscBool real  = i < d->nfield && d->field[i].type == PETSC_REAL;
-    const int       prec  = real || (i < d->nfield && d->field[i].type == PETSC_INT64) ? 8 : 4;
+    const char     *name = i < d->nfield ? d->field[i].name : "Rank";
+    const PetscBool vec  = i < d->nfield && d->field[i].bs > 1;
+    const PetscBool real = i < d->nfield && d->field[i].type == PETSC_REAL;
+    const int       prec = real || (i < d->nfield && d->field[i].type == PETSC_INT64) ? 8 : 4;
     char            dims[64];
-    if (vec) PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld 3", N));
-    else PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld", N));
-    PetscCall(GridsAppend(w, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", name, vec ? "Vector" : "Scalar"));
-    PetscCall(GridsAppend(w, "     <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:%s/%s</DataItem>\n", dims, real ? "Float" : "Int", prec, h5name, grp, name));
+    if (vec)
+      PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld 3", N));
+    else
+      PetscCall(PetscSNPrintf(dims, sizeof(dims), "%lld", N));
+    PetscCall(GridsAppend(w, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", name,
+                          vec ? "Vector" : "Scalar"));
+    PetscCall(GridsAppend(
+        w, "     <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:%s/%s</DataItem>\n",
+        dims, real ? "Float" : "Int", prec, h5name, grp, name));
     PetscCall(GridsAppend(w, "    </Attribute>\n"));
   }
   PetscCall(GridsAppend(w, "   </Grid>\n"));
@@ -139,7 +150,8 @@ static PetscErrorCode GridsAddSnapshot(SnapshotWriter w, const char h5name[], co
 
 /* Collective: create dataset name (N x bs, or N if bs == 1) in grp and write this rank's rows [off, off+nloc).
    Every rank must call this, also with nloc == 0, because dataset creation and collective writes are collective. */
-static PetscErrorCode WriteDataset(hid_t grp, hid_t dxpl, const char name[], hid_t ftype, hid_t mtype, int bs, hsize_t N, hsize_t off, hsize_t nloc, const void *buf)
+static PetscErrorCode WriteDataset(hid_t grp, hid_t dxpl, const char name[], hid_t ftype, hid_t mtype, int bs,
+                                   hsize_t N, hsize_t off, hsize_t nloc, const void *buf)
 {
   const int rnk      = bs > 1 ? 2 : 1;
   hsize_t   dims[2]  = {N, (hsize_t)bs};
@@ -149,7 +161,8 @@ static PetscErrorCode WriteDataset(hid_t grp, hid_t dxpl, const char name[], hid
   double    dummy = 0; /* H5Dwrite rejects a NULL buffer even when nothing is selected */
 
   PetscFunctionBeginUser;
-  PetscCheck(nloc == 0 || buf, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "No data for %s on a rank with %llu particles", name, (unsigned long long)nloc);
+  PetscCheck(nloc == 0 || buf, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "No data for %s on a rank with %llu particles",
+             name, (unsigned long long)nloc);
   H5CHK(fs = H5Screate_simple(rnk, dims, NULL));
   H5CHK(ms = H5Screate_simple(rnk, count, NULL));
   H5CHK(dcpl = H5Pcreate(H5P_DATASET_CREATE));
@@ -183,7 +196,8 @@ static void Pad3(double *out, const PetscReal *in, PetscInt n)
 }
 
 /* Write an n-vector of PetscReal as a double dataset, packing only if PetscReal is not double. */
-static PetscErrorCode WriteRealScalar(SnapshotWriter w, hid_t grp, hid_t dxpl, const char name[], const PetscReal *a, PetscInt n, hsize_t N, hsize_t off)
+static PetscErrorCode WriteRealScalar(SnapshotWriter w, hid_t grp, hid_t dxpl, const char name[], const PetscReal *a,
+                                      PetscInt n, hsize_t N, hsize_t off)
 {
   const void *buf = a;
 
@@ -204,15 +218,16 @@ static PetscErrorCode WriteRealScalar(SnapshotWriter w, hid_t grp, hid_t dxpl, c
 PetscErrorCode SnapshotWriterCreate(MPI_Comm comm, const char dir[], SnapshotWriter *w)
 {
   SnapshotWriter sw;
-  PetscErrorCode ierr0 = 0;
-  int            errno0 = 0;
+  PetscErrorCode ierr0                      = 0;
+  int            errno0                     = 0;
   char           failed[PETSC_MAX_PATH_LEN] = "";
 
   PetscFunctionBeginUser;
   /* PetscValidPointer lives in a private PETSc header in 3.18, so check by hand. */
   PetscCheck(dir && w, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "Null argument");
   /* leave room for "/snap_NNNNNN.h5" so file names are never silently truncated */
-  PetscCheck(strlen(dir) + 32 < PETSC_MAX_PATH_LEN, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "Output directory name too long: %s", dir);
+  PetscCheck(strlen(dir) + 32 < PETSC_MAX_PATH_LEN, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+             "Output directory name too long: %s", dir);
   PetscCall(PetscNew(&sw));
   PetscCallMPI(MPI_Comm_dup(comm, &sw->comm));
   PetscCallMPI(MPI_Comm_rank(sw->comm, &sw->rank));
@@ -229,7 +244,8 @@ PetscErrorCode SnapshotWriterCreate(MPI_Comm comm, const char dir[], SnapshotWri
     if (!errno0) ierr0 = WriteXmfFile(sw); /* truncate: start an empty (but valid) collection */
   }
   PetscCallMPI(MPI_Bcast(&errno0, 1, MPI_INT, 0, sw->comm));
-  PetscCheck(!errno0, sw->comm, PETSC_ERR_FILE_OPEN, "-output_dir %s: cannot create the directory %s (%s)", dir, failed, strerror(errno0));
+  PetscCheck(!errno0, sw->comm, PETSC_ERR_FILE_OPEN, "-output_dir %s: cannot create the directory %s (%s)", dir, failed,
+             strerror(errno0));
   PetscCallMPI(MPI_Bcast(&ierr0, 1, MPI_INT, 0, sw->comm));
   PetscCheck(!ierr0, sw->comm, PETSC_ERR_FILE_OPEN, "-output_dir %s: cannot write %s/sphwave.xmf", dir, dir);
   PetscCallMPI(MPI_Barrier(sw->comm)); /* directory exists for everybody before any rank opens a file in it */
@@ -249,15 +265,23 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
   PetscFunctionBeginUser;
   PetscCheck(w && d, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "Null argument");
   rank = w->rank;
-  PetscCheck(index >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Snapshot index %" PetscInt_FMT " is negative", index);
-  PetscCheck(d->n >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Local particle count %" PetscInt_FMT " is negative", d->n);
+  PetscCheck(index >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Snapshot index %" PetscInt_FMT " is negative",
+             index);
+  PetscCheck(d->n >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Local particle count %" PetscInt_FMT " is negative",
+             d->n);
   /* Arrays may be NULL only on ranks without particles; catch it here rather than as a segfault while packing. */
-  PetscCheck(d->nfield >= 0 && d->nfield <= SNAPSHOT_MAX_FIELDS, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "SnapshotData has %" PetscInt_FMT " fields (at most %d)", d->nfield, SNAPSHOT_MAX_FIELDS);
-  PetscCheck(d->n == 0 || d->x, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "SnapshotData has no positions for %" PetscInt_FMT " particles", d->n);
+  PetscCheck(d->nfield >= 0 && d->nfield <= SNAPSHOT_MAX_FIELDS, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "SnapshotData has %" PetscInt_FMT " fields (at most %d)", d->nfield, SNAPSHOT_MAX_FIELDS);
+  PetscCheck(d->n == 0 || d->x, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL,
+             "SnapshotData has no positions for %" PetscInt_FMT " particles", d->n);
   for (PetscInt i = 0; i < d->nfield; i++) {
     const SnapshotField *fl = &d->field[i];
-    PetscCheck(d->n == 0 || fl->data, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "Snapshot field %s is NULL for %" PetscInt_FMT " particles", fl->name, d->n);
-    PetscCheck((fl->type == PETSC_REAL && (fl->bs == 1 || fl->bs == 2)) || ((fl->type == PETSC_INT || fl->type == PETSC_INT64) && fl->bs == 1), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "Snapshot field %s: only real scalars and 2-vectors and integer scalars are written", fl->name);
+    PetscCheck(d->n == 0 || fl->data, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL,
+               "Snapshot field %s is NULL for %" PetscInt_FMT " particles", fl->name, d->n);
+    PetscCheck((fl->type == PETSC_REAL && (fl->bs == 1 || fl->bs == 2)) ||
+                   ((fl->type == PETSC_INT || fl->type == PETSC_INT64) && fl->bs == 1),
+               PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
+               "Snapshot field %s: only real scalars and 2-vectors and integer scalars are written", fl->name);
   }
   nloc = (int64_t)d->n;
   PetscCallMPI(MPI_Exscan(&nloc, &off, 1, MPI_INT64_T, MPI_SUM, w->comm));
@@ -284,7 +308,10 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
     if (anybad) {
       if (f >= 0) H5Fclose(f);
       H5Pclose(fapl);
-      SETERRQ(w->comm, PETSC_ERR_FILE_WRITE, "Could not create the snapshot %s (t = %g s): the directory is gone, full or not writable, or something else has that name; the run stops here, and the %lld snapshots before it are intact and listed in %s/%s", path, (double)t, (long long)index, w->dir, XMF_NAME);
+      SETERRQ(w->comm, PETSC_ERR_FILE_WRITE,
+              "Could not create the snapshot %s (t = %g s): the directory is gone, full or not writable, or something "
+              "else has that name; the run stops here, and the %lld snapshots before it are intact and listed in %s/%s",
+              path, (double)t, (long long)index, w->dir, XMF_NAME);
     }
   }
   H5CHK(H5Pclose(fapl));
@@ -301,28 +328,34 @@ PetscErrorCode SnapshotWriterWrite(SnapshotWriter w, PetscInt index, PetscReal t
   H5CHK(H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE));
 
   Pad3(w->buf3, d->x, d->n);
-  PetscCall(WriteDataset(grp, dxpl, "Coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->buf3));
+  PetscCall(WriteDataset(grp, dxpl, "Coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off,
+                         (hsize_t)nloc, w->buf3));
   for (PetscInt i = 0; i < d->nfield; i++) {
     const SnapshotField *fl = &d->field[i];
     if (fl->type == PETSC_REAL && fl->bs == 2) {
       Pad3(w->buf3, (const PetscReal *)fl->data, d->n);
-      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->buf3));
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, (hsize_t)N, (hsize_t)off,
+                             (hsize_t)nloc, w->buf3));
     } else if (fl->type == PETSC_REAL) {
       PetscCall(WriteRealScalar(w, grp, dxpl, fl->name, (const PetscReal *)fl->data, d->n, (hsize_t)N, (hsize_t)off));
     } else if (fl->type == PETSC_INT64) {
-      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I64LE, H5T_NATIVE_INT64, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, fl->data));
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I64LE, H5T_NATIVE_INT64, 1, (hsize_t)N, (hsize_t)off,
+                             (hsize_t)nloc, fl->data));
     } else {
 #if defined(PETSC_USE_64BIT_INDICES)
       for (PetscInt k = 0; k < d->n; k++) w->ibuf[k] = (int32_t)((const PetscInt *)fl->data)[k];
-      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->ibuf));
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off,
+                             (hsize_t)nloc, w->ibuf));
 #else
       /* PetscInt is a plain int here, which is what H5T_NATIVE_INT describes: no copy needed. */
-      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I32LE, H5T_NATIVE_INT, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, fl->data));
+      PetscCall(WriteDataset(grp, dxpl, fl->name, H5T_STD_I32LE, H5T_NATIVE_INT, 1, (hsize_t)N, (hsize_t)off,
+                             (hsize_t)nloc, fl->data));
 #endif
     }
   }
   for (PetscInt i = 0; i < d->n; i++) w->ibuf[i] = (int32_t)rank;
-  PetscCall(WriteDataset(grp, dxpl, "Rank", H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc, w->ibuf));
+  PetscCall(WriteDataset(grp, dxpl, "Rank", H5T_STD_I32LE, H5T_NATIVE_INT32, 1, (hsize_t)N, (hsize_t)off, (hsize_t)nloc,
+                         w->ibuf));
 
   H5CHK(H5Pclose(dxpl));
   H5CHK(H5Gclose(grp));

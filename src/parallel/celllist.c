@@ -1,8 +1,8 @@
 /* Rank-local cell list: a counting sort of owned plus ghost particles over the owned cells and one ring. */
 #include "sph_parallel.h"
 #if defined(__AVX2__) && !defined(PETSC_USE_64BIT_INDICES)
-  #define SPH_LIST4 1
-  #include <immintrin.h>
+#  define SPH_LIST4 1
+#  include <immintrin.h>
 #endif
 
 PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal support, CellList *cl)
@@ -10,15 +10,18 @@ PetscErrorCode CellListCreate(const Decomp *dec, PetscReal radius, PetscReal sup
   const PetscReal *box = dec->box[4];
 
   PetscFunctionBeginUser;
-  PetscCheck(support > 0 && radius >= support, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Cell list: the ghost radius %g must cover the support %g > 0", (double)radius, (double)support);
+  PetscCheck(support > 0 && radius >= support, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+             "Cell list: the ghost radius %g must cover the support %g > 0", (double)radius, (double)support);
   PetscCall(PetscMemzero(cl, sizeof(*cl)));
   for (int d = 0; d < 2; d++) {
     const PetscReal ext = box[2 * d + 1] - box[2 * d] + 2.0 * radius;
     const PetscInt  g   = PetscMax(1, (PetscInt)PetscFloorReal(ext / support * (1.0 - 1e-12)));
-    cl->lo[d] = box[2 * d] - radius;
-    cl->iw[d] = g / ext;
-    if (d == 0) cl->gx = g;
-    else cl->gy = g;
+    cl->lo[d]           = box[2 * d] - radius;
+    cl->iw[d]           = g / ext;
+    if (d == 0)
+      cl->gx = g;
+    else
+      cl->gy = g;
   }
   PetscCall(PetscCalloc3(cl->gx * cl->gy + 1, &cl->start, cl->gx * cl->gy, &cl->fend, cl->gx * cl->gy, &cl->owned));
   PetscFunctionReturn(0);
@@ -54,10 +57,12 @@ static PetscErrorCode Reserve(CellList *cl, PetscInt n)
 /* The cell of position r, the one rule of both passes of the sort. */
 static inline PetscInt CellOf(const CellList *cl, const PetscReal *r)
 {
-  return DecompCellIndex((r[0] - cl->lo[0]) * cl->iw[0], cl->gx) + cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * cl->iw[1], cl->gy);
+  return DecompCellIndex((r[0] - cl->lo[0]) * cl->iw[0], cl->gx) +
+         cl->gx * DecompCellIndex((r[1] - cl->lo[1]) * cl->iw[1], cl->gy);
 }
 
-PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng, const PetscReal *xg, const PetscInt *kindg)
+PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const PetscInt *kind, PetscInt ng,
+                             const PetscReal *xg, const PetscInt *kindg)
 {
   const PetscInt ntot = n + ng, ncell = cl->gx * cl->gy;
 
@@ -92,10 +97,10 @@ PetscErrorCode CellListBuild(CellList *cl, PetscInt n, const PetscReal *x, const
     const PetscInt   c = CellOf(cl, r);
     const PetscInt   k = q < n ? (kind ? kind[q] : SPH_KIND_FLUID) : (kindg ? kindg[q - n] : SPH_KIND_FLUID);
     const PetscInt   s = k == SPH_KIND_FLUID ? --cl->start[c] : --cl->fend[c];
-    cl->x[s]    = r[0];
-    cl->y[s]    = r[1];
-    cl->src[s]  = q;
-    cl->slot[q] = s;
+    cl->x[s]           = r[0];
+    cl->y[s]           = r[1];
+    cl->src[s]         = q;
+    cl->slot[q]        = s;
   }
   PetscFunctionReturn(0);
 }
@@ -107,7 +112,8 @@ PetscInt CellListStencilMax(const CellList *cl)
     for (PetscInt ci = 0; ci < cl->gx; ci++) {
       PetscInt n = 0;
       for (PetscInt dj = PetscMax(cj - 1, 0); dj <= PetscMin(cj + 1, cl->gy - 1); dj++)
-        for (PetscInt di = PetscMax(ci - 1, 0); di <= PetscMin(ci + 1, cl->gx - 1); di++) n += cl->start[di + cl->gx * dj + 1] - cl->start[di + cl->gx * dj];
+        for (PetscInt di = PetscMax(ci - 1, 0); di <= PetscMin(ci + 1, cl->gx - 1); di++)
+          n += cl->start[di + cl->gx * dj + 1] - cl->start[di + cl->gx * dj];
       best = PetscMax(best, n);
     }
   return best;
@@ -129,25 +135,29 @@ static PetscErrorCode GrowIndices(PetscInt **a, PetscInt *acap, PetscInt keep, P
 
 /* Appends to the pair list at np the slots j in [j0, j1) closer to (xi, yi) than sqrt(rl2), owned or with an
    owned i (oi), in ascending order; returns the new np. Writes up to four entries beyond the kept ones. */
-static inline PetscInt ListNear(CellList *cl, PetscReal xi, PetscReal yi, int oi, PetscInt j0, PetscInt j1, PetscReal rl2, PetscInt np)
+static inline PetscInt ListNear(CellList *cl, PetscReal xi, PetscReal yi, int oi, PetscInt j0, PetscInt j1,
+                                PetscReal rl2, PetscInt np)
 {
   const PetscReal *x = cl->x, *y = cl->y;
   const PetscInt  *src = cl->src, nowned = cl->nowned;
   PetscInt        *pj = cl->pj;
 #if defined(SPH_LIST4)
   /* four candidates at a time, the kept ones packed by a table of lane orders (x, y and src are padded) */
-  static const int perm[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0}, {1, 2, 0, 0}, {0, 1, 2, 0},
-                                  {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0}, {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
-  const __m256d X = _mm256_set1_pd(xi), Y = _mm256_set1_pd(yi), R = _mm256_set1_pd(rl2);
-  const __m128i own = _mm_set1_epi32(nowned), step = _mm_setr_epi32(0, 1, 2, 3);
+  static const int perm[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+                                  {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                  {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+  const __m256d    X = _mm256_set1_pd(xi), Y = _mm256_set1_pd(yi), R = _mm256_set1_pd(rl2);
+  const __m128i    own = _mm_set1_epi32(nowned), step = _mm_setr_epi32(0, 1, 2, 3);
   for (PetscInt j = j0; j < j1; j += 4) {
     const __m256d dx = _mm256_sub_pd(X, _mm256_loadu_pd(x + j)), dy = _mm256_sub_pd(Y, _mm256_loadu_pd(y + j));
-    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    const __m256d d2   = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
     int           keep = _mm256_movemask_pd(_mm256_cmp_pd(d2, R, _CMP_LT_OQ));
-    if (!oi) keep &= _mm_movemask_ps(_mm_castsi128_ps(_mm_cmplt_epi32(_mm_loadu_si128((const __m128i *)(src + j)), own)));
+    if (!oi)
+      keep &= _mm_movemask_ps(_mm_castsi128_ps(_mm_cmplt_epi32(_mm_loadu_si128((const __m128i *)(src + j)), own)));
     if (j1 - j < 4) keep &= (1 << (j1 - j)) - 1;
     const __m128i J = _mm_add_epi32(_mm_set1_epi32((int)j), step);
-    _mm_storeu_si128((__m128i *)(pj + np), _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(J), _mm_loadu_si128((const __m128i *)perm[keep]))));
+    _mm_storeu_si128((__m128i *)(pj + np), _mm_castps_si128(_mm_permutevar_ps(
+                                               _mm_castsi128_ps(J), _mm_loadu_si128((const __m128i *)perm[keep]))));
     np += __builtin_popcount((unsigned)keep);
   }
 #else
@@ -189,7 +199,10 @@ PetscErrorCode CellListBuildPairs(CellList *cl, PetscReal rl2)
           const PetscInt d = di + gx * dj;
           if (!cl->owned[c] && !cl->owned[d]) continue;
           const PetscInt jend = fi ? start[d + 1] : fend[d];
-          if (np + (jend - start[d]) + 4 > cl->pcap) PetscCall(GrowIndices(&cl->pj, &cl->pcap, np, ParticleCapacity(cl->pcap, np + (jend - start[d]) + 4 + 16 * cl->n))); /* room for this whole cell's worth */
+          if (np + (jend - start[d]) + 4 > cl->pcap)
+            PetscCall(GrowIndices(&cl->pj, &cl->pcap, np,
+                                  ParticleCapacity(cl->pcap, np + (jend - start[d]) + 4 +
+                                                                 16 * cl->n))); /* room for this whole cell's worth */
           np = ListNear(cl, xi, yi, oi, o == 0 ? i + 1 : start[d], jend, rl2, np);
         }
       }
@@ -238,7 +251,10 @@ PetscErrorCode CellListBuildWallPairs(CellList *cl, PetscReal rl2)
         for (PetscInt dj = PetscMax(cj - 1, 0); dj <= PetscMin(cj + 1, gy - 1); dj++) {
           for (PetscInt di = PetscMax(ci - 1, 0); di <= PetscMin(ci + 1, gx - 1); di++) {
             const PetscInt d = di + gx * dj;
-            if (np + (fend[d] - start[d]) > cl->wjcap) PetscCall(GrowIndices(&cl->wj, &cl->wjcap, np, ParticleCapacity(cl->wjcap, np + (fend[d] - start[d])))); /* room for this cell's fluid */
+            if (np + (fend[d] - start[d]) > cl->wjcap)
+              PetscCall(
+                  GrowIndices(&cl->wj, &cl->wjcap, np,
+                              ParticleCapacity(cl->wjcap, np + (fend[d] - start[d])))); /* room for this cell's fluid */
             for (PetscInt j = start[d]; j < fend[d]; j++) {
               const PetscReal dx = xi - x[j], dy = yi - y[j];
               if (dx * dx + dy * dy < rl2) cl->wj[np++] = j;
@@ -261,7 +277,7 @@ PetscReal CellListMaxMove(const CellList *cl, const PetscReal *x)
   PetscReal d2 = 0;
   for (PetscInt q = 0; q < cl->nowned; q++) {
     const PetscReal ex = x[2 * q] - cl->xl[2 * q], ey = x[2 * q + 1] - cl->xl[2 * q + 1];
-    d2                 = PetscMax(d2, ex * ex + ey * ey);
+    d2 = PetscMax(d2, ex * ex + ey * ey);
   }
   return PetscSqrtReal(d2);
 }

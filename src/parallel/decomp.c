@@ -10,7 +10,8 @@ static void BalanceRanges(const PetscReal *w, PetscInt n, PetscInt p, PetscInt *
   for (PetscInt i = 0; i < n; i++) total += w[i];
   for (PetscInt r = 0; r < p; r++) {
     PetscInt end = start + 1;
-    if (r == p - 1) end = n;
+    if (r == p - 1)
+      end = n;
     else {
       const PetscReal target = total * (r + 1) / p;
       acc += w[start];
@@ -21,7 +22,8 @@ static void BalanceRanges(const PetscReal *w, PetscInt n, PetscInt p, PetscInt *
   }
 }
 
-PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, PetscInt *M, PetscInt *N)
+PetscErrorCode DecompGridSize(const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, PetscInt *M,
+                              PetscInt *N)
 {
   PetscFunctionBeginUser;
   *M = (PetscInt)PetscFloorReal((hi[0] - lo[0]) / minwidth);
@@ -38,7 +40,8 @@ static PetscErrorCode Cut(Decomp *dec, const PetscReal *wx, const PetscReal *wy,
   PetscCall(PetscMalloc2(dec->pm, &lxw, dec->pn, &lyw));
   BalanceRanges(wx, dec->M, dec->pm, lxw);
   BalanceRanges(wy, dec->N, dec->pn, lyw);
-  PetscCall(DMDACreate2d(dec->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm, dec->pn, 1, 1, lxw, lyw, da));
+  PetscCall(DMDACreate2d(dec->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, dec->pm,
+                         dec->pn, 1, 1, lxw, lyw, da));
   PetscCall(DMSetUp(*da));
   PetscCall(PetscFree2(lxw, lyw));
   PetscFunctionReturn(0);
@@ -79,21 +82,27 @@ static PetscErrorCode Finish(Decomp *dec, DM *da)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth, const PetscReal *wx, const PetscReal *wy, Decomp *dec)
+PetscErrorCode DecompCreate(MPI_Comm comm, const PetscReal lo[2], const PetscReal hi[2], PetscReal minwidth,
+                            const PetscReal *wx, const PetscReal *wy, Decomp *dec)
 {
   DM da;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(dec, sizeof(*dec)));
   dec->comm = comm;
-  for (int d = 0; d < 2; d++) PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d, (double)lo[d], (double)hi[d]);
+  for (int d = 0; d < 2; d++)
+    PetscCheck(hi[d] > lo[d], comm, PETSC_ERR_ARG_OUTOFRANGE, "Empty domain in direction %d: [%g, %g]", d,
+               (double)lo[d], (double)hi[d]);
   PetscCall(DecompGridSize(lo, hi, minwidth, &dec->M, &dec->N));
-  PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]), (double)(hi[1] - lo[1]), (double)minwidth);
+  PetscCheck(dec->M >= 1 && dec->N >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Domain %g x %g m is smaller than one cell of %g m (2h + skin)", (double)(hi[0] - lo[0]),
+             (double)(hi[1] - lo[1]), (double)minwidth);
   for (int d = 0; d < 2; d++) dec->lo[d] = lo[d];
   dec->w[0] = (hi[0] - lo[0]) / dec->M;
   dec->w[1] = (hi[1] - lo[1]) / dec->N;
   /* stencil width 1 and a box stencil give the 8 neighbour ranks; DMDA needs at least one cell per rank */
-  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &da));
+  PetscCall(DMDACreate2d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dec->M, dec->N, PETSC_DECIDE,
+                         PETSC_DECIDE, 1, 1, NULL, NULL, &da));
   PetscCall(DMSetUp(da));
   PetscCall(DMDAGetInfo(da, NULL, NULL, NULL, NULL, &dec->pm, &dec->pn, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
   if (wx && wy) { /* PETSc's rank grid, cut where the work balances */
@@ -127,8 +136,10 @@ static PetscInt FindRange(const PetscInt *starts, PetscInt n, PetscInt c)
   PetscInt a = 0, b = n; /* starts[a] <= c < starts[b] */
   while (b - a > 1) {
     const PetscInt mid = (a + b) / 2;
-    if (starts[mid] <= c) a = mid;
-    else b = mid;
+    if (starts[mid] <= c)
+      a = mid;
+    else
+      b = mid;
   }
   return a;
 }

@@ -14,15 +14,17 @@ PetscErrorCode HaloCreate(MPI_Comm comm, PetscReal radius, PetscInt fields, Halo
     const ParticleField *f = &SPHParticleFields[k];
     if (!(f->flags & halo->fields)) continue;
     halo->field[halo->nfield++] = k;
-    halo->recoff[k] = halo->recsize;
+    halo->recoff[k]             = halo->recsize;
     halo->recsize += ParticleFieldSize(f);
     if (!(f->flags & SPH_FIELD_STATE)) continue;
-    PetscCheck(f->type == PETSC_REAL, comm, PETSC_ERR_PLIB, "Field %s changes every step but is not real: a refresh sends reals", f->name);
+    PetscCheck(f->type == PETSC_REAL, comm, PETSC_ERR_PLIB,
+               "Field %s changes every step but is not real: a refresh sends reals", f->name);
     halo->sfield[halo->nsfield++] = k;
     halo->nstate += f->bs;
   }
   halo->recsize = (halo->recsize + 7) / 8 * 8; /* records stay 8-byte aligned */
-  PetscCheck(halo->nstate * sizeof(PetscReal) <= halo->recsize, comm, PETSC_ERR_PLIB, "A refresh record must fit the buffers of the records");
+  PetscCheck(halo->nstate * sizeof(PetscReal) <= halo->recsize, comm, PETSC_ERR_PLIB,
+             "A refresh record must fit the buffers of the records");
   PetscFunctionReturn(0);
 }
 
@@ -34,7 +36,8 @@ PetscErrorCode HaloDestroy(Halo *halo)
   PetscCall(PetscFree(halo->svals));
   PetscCall(PetscFree(halo->rvals));
   PetscCall(PetscFree(halo->rbuf));
-  for (PetscInt k = 0; k < SPHParticleNumFields; k++) PetscCall(PetscFree(*ParticleFieldSlot(&halo->ghost, &SPHParticleFields[k])));
+  for (PetscInt k = 0; k < SPHParticleNumFields; k++)
+    PetscCall(PetscFree(*ParticleFieldSlot(&halo->ghost, &SPHParticleFields[k])));
   if (halo->comm != MPI_COMM_NULL) PetscCallMPI(MPI_Comm_free(&halo->comm));
   PetscFunctionReturn(0);
 }
@@ -61,8 +64,8 @@ static PetscErrorCode Reserve(char **buf, PetscInt *cap, PetscInt need, size_t r
 static inline void PackRecord(const Halo *halo, const ParticleView *P, PetscInt p, char *rec)
 {
   for (PetscInt i = 0; i < halo->nfield; i++) {
-    const PetscInt       k = halo->field[i];
-    const ParticleField *f = &SPHParticleFields[k];
+    const PetscInt       k  = halo->field[i];
+    const ParticleField *f  = &SPHParticleFields[k];
     const size_t         sz = ParticleFieldSize(f);
     memcpy(rec + halo->recoff[k], (const char *)ParticleFieldArray(P, f) + (size_t)p * sz, sz);
   }
@@ -71,8 +74,8 @@ static inline void PackRecord(const Halo *halo, const ParticleView *P, PetscInt 
 static inline void UnpackRecord(const Halo *halo, const char *rec, ParticleView *P, PetscInt p)
 {
   for (PetscInt i = 0; i < halo->nfield; i++) {
-    const PetscInt       k = halo->field[i];
-    const ParticleField *f = &SPHParticleFields[k];
+    const PetscInt       k  = halo->field[i];
+    const ParticleField *f  = &SPHParticleFields[k];
     const size_t         sz = ParticleFieldSize(f);
     memcpy((char *)ParticleFieldArray(P, f) + (size_t)p * sz, rec + halo->recoff[k], sz);
   }
@@ -84,8 +87,8 @@ static void PackState(const Halo *halo, const ParticleView *P, PetscInt n, const
 {
   PetscInt off = 0;
   for (PetscInt i = 0; i < halo->nsfield; i++) {
-    const ParticleField *f = &SPHParticleFields[halo->sfield[i]];
-    const PetscReal     *a = (const PetscReal *)ParticleFieldArray(P, f);
+    const ParticleField *f  = &SPHParticleFields[halo->sfield[i]];
+    const PetscReal     *a  = (const PetscReal *)ParticleFieldArray(P, f);
     const PetscInt       ns = halo->nstate;
     if (f->bs == 2)
       for (PetscInt r = 0; r < n; r++) {
@@ -104,8 +107,8 @@ static void UnpackState(const Halo *halo, const PetscReal *buf, PetscInt n, Part
 {
   PetscInt off = 0;
   for (PetscInt i = 0; i < halo->nsfield; i++) {
-    const ParticleField *f = &SPHParticleFields[halo->sfield[i]];
-    PetscReal           *a = (PetscReal *)ParticleFieldArray(G, f);
+    const ParticleField *f  = &SPHParticleFields[halo->sfield[i]];
+    PetscReal           *a  = (PetscReal *)ParticleFieldArray(G, f);
     const PetscInt       ns = halo->nstate;
     if (f->bs == 2)
       for (PetscInt g = 0; g < n; g++) {
@@ -159,11 +162,13 @@ static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base, size_
   Offsets(halo, soff, roff);
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
-    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * rec, (PetscMPIInt)((size_t)halo->nrecv[k] * rec), MPI_BYTE, dec->nb[k], base + 8 - k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Irecv(halo->rbuf + (size_t)roff[k] * rec, (PetscMPIInt)((size_t)halo->nrecv[k] * rec), MPI_BYTE,
+                           dec->nb[k], base + 8 - k, halo->comm, &req[nreq++]));
   }
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
-    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * rec, (PetscMPIInt)((size_t)halo->nsend[k] * rec), MPI_BYTE, dec->nb[k], base + k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Isend(halo->sbuf + (size_t)soff[k] * rec, (PetscMPIInt)((size_t)halo->nsend[k] * rec), MPI_BYTE,
+                           dec->nb[k], base + k, halo->comm, &req[nreq++]));
   }
   PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
   PetscFunctionReturn(0);
@@ -171,13 +176,13 @@ static PetscErrorCode SendRecords(Halo *halo, const Decomp *dec, int base, size_
 
 PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P)
 {
-  const PetscInt   n = P->n;
-  const PetscReal *x = P->x;
-  const PetscReal r2 = halo->radius * halo->radius;
+  const PetscInt   n   = P->n;
+  const PetscReal *x   = P->x;
+  const PetscReal  r2  = halo->radius * halo->radius;
   const PetscReal *own = dec->box[4];
-  PetscInt        soff[10], roff[10], total = 0;
-  MPI_Request     req[16];
-  int             nreq = 0;
+  PetscInt         soff[10], roff[10], total = 0;
+  MPI_Request      req[16];
+  int              nreq = 0;
 
   PetscFunctionBeginUser;
   for (int k = 0; k < 9; k++) halo->nsend[k] = halo->nrecv[k] = 0;
@@ -193,7 +198,9 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P
   /* pass 1: count. Only particles near the rank's own faces can be within the radius of a neighbour's box. */
   for (PetscInt p = 0; p < n; p++) {
     const PetscReal px = x[2 * p], py = x[2 * p + 1];
-    if (px > own[0] + halo->radius && px < own[1] - halo->radius && py > own[2] + halo->radius && py < own[3] - halo->radius) continue;
+    if (px > own[0] + halo->radius && px < own[1] - halo->radius && py > own[2] + halo->radius &&
+        py < own[3] - halo->radius)
+      continue;
     for (int k = 0; k < 9; k++)
       if (k != 4 && dec->nb[k] >= 0 && WithinBox(dec->box[k], px, py, r2)) halo->nsend[k]++;
   }
@@ -210,7 +217,9 @@ PetscErrorCode HaloExchange(Halo *halo, const Decomp *dec, const ParticleView *P
     for (int k = 0; k < 9; k++) fill[k] = soff[k];
     for (PetscInt p = 0; p < n; p++) {
       const PetscReal px = x[2 * p], py = x[2 * p + 1];
-      if (px > own[0] + halo->radius && px < own[1] - halo->radius && py > own[2] + halo->radius && py < own[3] - halo->radius) continue;
+      if (px > own[0] + halo->radius && px < own[1] - halo->radius && py > own[2] + halo->radius &&
+          py < own[3] - halo->radius)
+        continue;
       for (int k = 0; k < 9; k++) {
         if (k == 4 || dec->nb[k] < 0 || !WithinBox(dec->box[k], px, py, r2)) continue;
         halo->sidx[fill[k]] = p;
@@ -274,11 +283,13 @@ PetscErrorCode HaloUpdateSlots(Halo *halo, const Decomp *dec, const CellList *cl
     for (PetscInt c = 0; c < nc; c++) halo->svals[nc * r + c] = byslot[nc * cl->slot[halo->sidx[r]] + c];
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nrecv[k]) continue;
-    PetscCallMPI(MPI_Irecv(halo->rvals + nc * roff[k], (PetscMPIInt)(nc * halo->nrecv[k]), MPIU_REAL, dec->nb[k], 32 + 8 - k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Irecv(halo->rvals + nc * roff[k], (PetscMPIInt)(nc * halo->nrecv[k]), MPIU_REAL, dec->nb[k],
+                           32 + 8 - k, halo->comm, &req[nreq++]));
   }
   for (int k = 0; k < 9; k++) {
     if (k == 4 || dec->nb[k] < 0 || !halo->nsend[k]) continue;
-    PetscCallMPI(MPI_Isend(halo->svals + nc * soff[k], (PetscMPIInt)(nc * halo->nsend[k]), MPIU_REAL, dec->nb[k], 32 + k, halo->comm, &req[nreq++]));
+    PetscCallMPI(MPI_Isend(halo->svals + nc * soff[k], (PetscMPIInt)(nc * halo->nsend[k]), MPIU_REAL, dec->nb[k],
+                           32 + k, halo->comm, &req[nreq++]));
   }
   PetscCallMPI(MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE));
   for (PetscInt g = 0; g < roff[9]; g++)

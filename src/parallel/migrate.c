@@ -8,7 +8,7 @@
 static PetscErrorCode Tally(const ParticleView *P, PetscInt n, const PetscInt *idx, ParticleInvariants *inv)
 {
   PetscInt64 li[4] = {0, 0, 0, 0}, gi[4];
-  PetscReal  lm = 0, gm;
+  PetscReal  lm    = 0, gm;
 
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < n; k++) {
@@ -21,7 +21,11 @@ static PetscErrorCode Tally(const ParticleView *P, PetscInt n, const PetscInt *i
   }
   PetscCallMPI(MPI_Allreduce(li, gi, 4, MPIU_INT64, MPI_SUM, P->comm));
   PetscCallMPI(MPI_Allreduce(&lm, &gm, 1, MPIU_REAL, MPI_SUM, P->comm));
-  inv->nfluid = (PetscInt)gi[0]; inv->nbound = (PetscInt)gi[1]; inv->idsum = gi[2]; inv->idsq = gi[3]; inv->mass = gm;
+  inv->nfluid = (PetscInt)gi[0];
+  inv->nbound = (PetscInt)gi[1];
+  inv->idsum  = gi[2];
+  inv->idsq   = gi[3];
+  inv->mass   = gm;
   PetscFunctionReturn(0);
 }
 
@@ -57,7 +61,8 @@ PetscErrorCode MigratorRemove(Migrator *mg, DM sw, PetscInt n, const PetscInt *i
   PetscCall(ParticlesGetView(sw, &P));
   PetscCall(Tally(&P, n, idx, &gone));
   PetscCall(ParticlesRestoreView(sw, &P));
-  for (PetscInt k = n - 1; k >= 0; k--) PetscCall(DMSwarmRemovePointAtIndex(sw, idx[k])); /* the last point fills the gap */
+  for (PetscInt k = n - 1; k >= 0; k--)
+    PetscCall(DMSwarmRemovePointAtIndex(sw, idx[k])); /* the last point fills the gap */
   mg->inv.nfluid -= gone.nfluid;
   mg->inv.nbound -= gone.nbound;
   mg->inv.idsum -= gone.idsum;
@@ -97,10 +102,10 @@ static PetscErrorCode Owners(DM sw, const Decomp *dec, PetscInt *nmove)
    (one rank never reorders). */
 static PetscErrorCode Migrate(Migrator *mg, DM sw, const Decomp *dec, PetscInt step, PetscBool *moved)
 {
-  PetscInt           nmove;
-  ParticleInvariants now;
+  PetscInt                  nmove;
+  ParticleInvariants        now;
   const ParticleInvariants *was = &mg->inv;
-  MPI_Comm           comm;
+  MPI_Comm                  comm;
 
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetComm((PetscObject)sw, &comm));
@@ -110,8 +115,12 @@ static PetscErrorCode Migrate(Migrator *mg, DM sw, const Decomp *dec, PetscInt s
     mg->count++;
     PetscCall(DMSwarmMigrate(sw, PETSC_TRUE));
     PetscCall(ParticleInvariantsCompute(sw, &now));
-    PetscCheck(now.nfluid == was->nfluid && now.nbound == was->nbound && now.idsum == was->idsum && now.idsq == was->idsq && PetscAbsReal(now.mass - was->mass) <= 1e-12 * was->mass, comm, PETSC_ERR_PLIB,
-               "Migration lost or duplicated particles at step %" PetscInt_FMT ": fluid %" PetscInt_FMT " -> %" PetscInt_FMT ", boundary %" PetscInt_FMT " -> %" PetscInt_FMT ", mass %.17g -> %.17g", step, was->nfluid, now.nfluid, was->nbound, now.nbound, (double)was->mass, (double)now.mass);
+    PetscCheck(now.nfluid == was->nfluid && now.nbound == was->nbound && now.idsum == was->idsum &&
+                   now.idsq == was->idsq && PetscAbsReal(now.mass - was->mass) <= 1e-12 * was->mass,
+               comm, PETSC_ERR_PLIB,
+               "Migration lost or duplicated particles at step %" PetscInt_FMT ": fluid %" PetscInt_FMT
+               " -> %" PetscInt_FMT ", boundary %" PetscInt_FMT " -> %" PetscInt_FMT ", mass %.17g -> %.17g",
+               step, was->nfluid, now.nfluid, was->nbound, now.nbound, (double)was->mass, (double)now.mass);
   }
   PetscFunctionReturn(0);
 }
@@ -119,7 +128,8 @@ static PetscErrorCode Migrate(Migrator *mg, DM sw, const Decomp *dec, PetscInt s
 /* Whether some particle may pass dist beyond a face its rank shares with another during the coming step
    (collective). The ghost radius and the cell grid reach dist beyond those faces, so only a particle that far out
    needs another owner; the domain's outer faces have none. */
-static PetscErrorCode Due(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *due)
+static PetscErrorCode Due(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t,
+                          PetscBool *due)
 {
   PetscInt         n;
   PetscReal       *x, loc[2] = {0, 0}, glob[2], sum = 0;
@@ -145,13 +155,17 @@ static PetscErrorCode Due(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax
   if (PetscIsInfOrNanReal(sum)) loc[0] = sum;
   loc[1] = vmax;
   PetscCallMPI(MPI_Allreduce(loc, glob, 2, MPIU_REAL, MPI_MAX, comm));
-  PetscCheck(!PetscIsInfOrNanReal(glob[0]), comm, PETSC_ERR_FP, "Particle position is NaN or Inf at step %" PetscInt_FMT ", t = %g s: the run has blown up (try a smaller -sph_cfl)", step, (double)t);
+  PetscCheck(!PetscIsInfOrNanReal(glob[0]), comm, PETSC_ERR_FP,
+             "Particle position is NaN or Inf at step %" PetscInt_FMT
+             ", t = %g s: the run has blown up (try a smaller -sph_cfl)",
+             step, (double)t);
   /* the coming step moves a particle by at most about vmax * dt, with dt <= cfl h / c0 */
   *due = mg->force || glob[0] + 2.0 * glob[1] * mg->cfl * mg->h / mg->c0 > mg->dist ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *moved)
+PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t,
+                               PetscBool *moved)
 {
   PetscBool due;
 
@@ -163,7 +177,8 @@ PetscErrorCode MigrateIfNeeded(Migrator *mg, DM sw, const Decomp *dec, PetscReal
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MigrateWouldMove(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t, PetscBool *moves)
+PetscErrorCode MigrateWouldMove(Migrator *mg, DM sw, const Decomp *dec, PetscReal vmax, PetscInt step, PetscReal t,
+                                PetscBool *moves)
 {
   PetscBool due;
   PetscInt  nmove = 0;

@@ -53,7 +53,8 @@ PetscErrorCode SPHSlotsGather(SPHSlots *S, const CellList *cl, const ParticleVie
     if (S->ordered) PetscCall(PetscMalloc1(S->cap, &S->gid));
   }
   if (S->ordered) {
-    PetscCheck(cl->n == cl->nowned || ghost->gid, PETSC_COMM_SELF, PETSC_ERR_ORDER, "The reproducible mode needs the ghosts' global ids (HaloCreate with SPH_FIELD_ORDER)");
+    PetscCheck(cl->n == cl->nowned || ghost->gid, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+               "The reproducible mode needs the ghosts' global ids (HaloCreate with SPH_FIELD_ORDER)");
     for (PetscInt s = 0; s < cl->n; s++) {
       const PetscInt q = cl->src[s];
       S->gid[s]        = q < cl->nowned ? own->gid[q] : ghost->gid[q - cl->nowned];
@@ -106,24 +107,33 @@ typedef struct {
 
 /* One instantiation of the generic pair loop per (viscosity, diffusion, correction) variant; viscosity: none,
    artificial (Pi_ij), laminar, both. */
-#define SPH_SUMS(NAME, VISC, DIFF, KGC) \
-  static inline __attribute__((always_inline)) void Pair##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2) \
-  { \
-    RatesCtx *c = (RatesCtx *)ctx; \
-    sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, &c->rate[i], &c->rate[j], VISC, DIFF, KGC); \
-  } \
-  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) \
-  { \
-    if (cl->listed) CellListForEachListedPair(cl, rc2, c, Pair##NAME); \
-    else CellListForEachPair(cl, rc2, c, Pair##NAME); \
-  } \
-  static inline __attribute__((always_inline)) void OneSided##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2) \
-  { \
-    RatesCtx *c = (RatesCtx *)ctx; \
-    SPHRate   unused = {0, 0, 0, 0}; \
-    sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, &c->rate[i], &unused, VISC, DIFF, KGC); \
-  } \
-  static void Ordered##NAME(const CellList *cl, const SPHSlots *S, PetscReal rc2, RatesCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSided##NAME); }
+#define SPH_SUMS(NAME, VISC, DIFF, KGC)                                                                               \
+  static inline __attribute__((always_inline)) void Pair##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx,       \
+                                                               PetscReal dy, PetscReal r2)                            \
+  {                                                                                                                   \
+    RatesCtx *c = (RatesCtx *)ctx;                                                                                    \
+    sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, \
+                   &c->rate[i], &c->rate[j], VISC, DIFF, KGC);                                                        \
+  }                                                                                                                   \
+  static void Sums##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c)                                              \
+  {                                                                                                                   \
+    if (cl->listed)                                                                                                   \
+      CellListForEachListedPair(cl, rc2, c, Pair##NAME);                                                              \
+    else                                                                                                              \
+      CellListForEachPair(cl, rc2, c, Pair##NAME);                                                                    \
+  }                                                                                                                   \
+  static inline __attribute__((always_inline)) void OneSided##NAME(void *ctx, PetscInt i, PetscInt j, PetscReal dx,   \
+                                                                   PetscReal dy, PetscReal r2)                        \
+  {                                                                                                                   \
+    RatesCtx *c      = (RatesCtx *)ctx;                                                                               \
+    SPHRate   unused = {0, 0, 0, 0};                                                                                  \
+    sph_iact_rates(&c->k, &c->part[i], &c->part[j], KGC ? &c->L[3 * i] : NULL, KGC ? &c->L[3 * j] : NULL, dx, dy, r2, \
+                   &c->rate[i], &unused, VISC, DIFF, KGC);                                                            \
+  }                                                                                                                   \
+  static void Ordered##NAME(const CellList *cl, const SPHSlots *S, PetscReal rc2, RatesCtx *c)                        \
+  {                                                                                                                   \
+    CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSided##NAME);                                   \
+  }
 SPH_SUMS(Inviscid, 0, 0, 0)
 SPH_SUMS(Viscous, 1, 0, 0)
 SPH_SUMS(Laminar, 2, 0, 0)
@@ -151,8 +161,11 @@ SPH_SUMS(ViscousLaminarMCHK, 3, 2, 1)
 #undef SPH_SUMS
 
 #if SPH_HAVE_IACT4
-  #define SPH_SUMS4(NAME, VISC, DIFF) \
-    static void Sums4##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) { sph_rates_listed4(cl, c->part, c->rate, &c->k, rc2, VISC, DIFF); }
+#  define SPH_SUMS4(NAME, VISC, DIFF)                                       \
+    static void Sums4##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) \
+    {                                                                       \
+      sph_rates_listed4(cl, c->part, c->rate, &c->k, rc2, VISC, DIFF);      \
+    }
 SPH_SUMS4(Inviscid, 0, 0)
 SPH_SUMS4(Viscous, 1, 0)
 SPH_SUMS4(Laminar, 2, 0)
@@ -165,7 +178,7 @@ SPH_SUMS4(InviscidMCH, 0, 2)
 SPH_SUMS4(ViscousMCH, 1, 2)
 SPH_SUMS4(LaminarMCH, 2, 2)
 SPH_SUMS4(ViscousLaminarMCH, 3, 2)
-  #undef SPH_SUMS4
+#  undef SPH_SUMS4
 #endif
 
 typedef struct {
@@ -173,24 +186,36 @@ typedef struct {
   SPHRate         *sums; /* num in drho, den in mu: the rates are free until SPHComputeRates zeroes them */
   PetscReal        h, f[2];
   int              kernel;
-  const PetscReal *fw;  /* per owned particle, or NULL: f for all */
+  const PetscReal *fw; /* per owned particle, or NULL: f for all */
   const PetscInt  *src;
 } WallCtx;
 
 /* The body force the wall slot s (owned) extrapolates with. */
-static inline const PetscReal *WallForce(const PetscReal *f, const PetscReal *fw, const PetscInt *src, PetscInt s) { return fw ? &fw[2 * src[s]] : f; }
-
-/* i a boundary particle, j fluid */
-static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+static inline const PetscReal *WallForce(const PetscReal *f, const PetscReal *fw, const PetscInt *src, PetscInt s)
 {
-  WallCtx *c = (WallCtx *)ctx;
-  sph_iact_wall(c->kernel, c->h, WallForce(c->f, c->fw, c->src, i), c->part[j].p, c->part[j].rho, dx, dy, r2, &c->sums[i].drho, &c->sums[i].mu);
+  return fw ? &fw[2 * src[s]] : f;
 }
 
-static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c) { CellListForEachBoundaryFluidPair(cl, rc2, c, PairWall); }
-static void OrderedWall(const CellList *cl, const SPHSlots *S, PetscReal rc2, WallCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 1, c, PairWall); }
+/* i a boundary particle, j fluid */
+static inline __attribute__((always_inline)) void PairWall(void *ctx, PetscInt i, PetscInt j, PetscReal dx,
+                                                           PetscReal dy, PetscReal r2)
+{
+  WallCtx *c = (WallCtx *)ctx;
+  sph_iact_wall(c->kernel, c->h, WallForce(c->f, c->fw, c->src, i), c->part[j].p, c->part[j].rho, dx, dy, r2,
+                &c->sums[i].drho, &c->sums[i].mu);
+}
 
-PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2], const PetscReal *fw)
+static void SumsWall(const CellList *cl, PetscReal rc2, WallCtx *c)
+{
+  CellListForEachBoundaryFluidPair(cl, rc2, c, PairWall);
+}
+static void OrderedWall(const CellList *cl, const SPHSlots *S, PetscReal rc2, WallCtx *c)
+{
+  CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 1, c, PairWall);
+}
+
+PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2],
+                                     const PetscReal *fw)
 {
   WallCtx    c;
   PetscReal *rho;
@@ -203,37 +228,46 @@ PetscErrorCode SPHComputeWallDensity(SPHSlots *S, const CellList *cl, const SPHP
   }
   rho = S->wall;
   if (cl->wlisted && !S->ordered) { /* the wall pairs' list: each fluid partner's pressure as the cells' loop has it */
-    const PetscReal rc2 = 4.0 * par->h * par->h, dry = sph_eos_density(sph_wall_pressure(0.0, 0.0), par->rho0, par->B, par->gamma);
+    const PetscReal rc2 = 4.0 * par->h * par->h,
+                    dry = sph_eos_density(sph_wall_pressure(0.0, 0.0), par->rho0, par->B, par->gamma);
     for (PetscInt k = 0; k < cl->wn; k++) {
-      const PetscInt   s = cl->wslot[k];
-      const PetscReal *fs = WallForce(f, fw, cl->src, s);
+      const PetscInt   s   = cl->wslot[k];
+      const PetscReal *fs  = WallForce(f, fw, cl->src, s);
       PetscReal        num = 0, den = 0;
       for (PetscInt t = cl->wstart[k]; t < cl->wstart[k + 1]; t++) {
-        const PetscInt  j = cl->wj[t];
+        const PetscInt  j  = cl->wj[t];
         const PetscReal dx = cl->x[s] - cl->x[j], dy = cl->y[s] - cl->y[j], r2 = dx * dx + dy * dy;
-        if (r2 < rc2) sph_iact_wall((int)par->kernel, par->h, fs, sph_eos_pressure(S->part[j].rho, par->rho0, par->B, par->gamma), S->part[j].rho, dx, dy, r2, &num, &den);
+        if (r2 < rc2)
+          sph_iact_wall((int)par->kernel, par->h, fs, sph_eos_pressure(S->part[j].rho, par->rho0, par->B, par->gamma),
+                        S->part[j].rho, dx, dy, r2, &num, &den);
       }
-      rho[s] = cl->wstart[k + 1] > cl->wstart[k] ? sph_eos_density(sph_wall_pressure(num, den), par->rho0, par->B, par->gamma) : dry; /* dry: no root */
+      rho[s] = cl->wstart[k + 1] > cl->wstart[k]
+                   ? sph_eos_density(sph_wall_pressure(num, den), par->rho0, par->B, par->gamma)
+                   : dry; /* dry: no root */
     }
     PetscFunctionReturn(0);
   }
   for (PetscInt s = 0; s < cl->n; s++) {
-    if (S->part[s].kind == SPH_KIND_FLUID) S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
+    if (S->part[s].kind == SPH_KIND_FLUID)
+      S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
     S->rate[s].drho = S->rate[s].mu = 0.0;
   }
-  c.part = S->part;
-  c.sums = S->rate;
-  c.h    = par->h;
+  c.part   = S->part;
+  c.sums   = S->rate;
+  c.h      = par->h;
   c.kernel = (int)par->kernel;
-  c.f[0] = f[0];
-  c.f[1] = f[1];
-  c.fw   = fw;
-  c.src  = cl->src;
-  if (S->ordered) OrderedWall(cl, S, 4.0 * par->h * par->h, &c);
-  else SumsWall(cl, 4.0 * par->h * par->h, &c);
+  c.f[0]   = f[0];
+  c.f[1]   = f[1];
+  c.fw     = fw;
+  c.src    = cl->src;
+  if (S->ordered)
+    OrderedWall(cl, S, 4.0 * par->h * par->h, &c);
+  else
+    SumsWall(cl, 4.0 * par->h * par->h, &c);
   for (PetscInt c = 0; c < cl->gx * cl->gy; c++) /* each cell's boundary slots follow its fluid */
     for (PetscInt s = cl->fend[c]; s < cl->start[c + 1]; s++)
-      if (cl->src[s] < cl->nowned) rho[s] = sph_eos_density(sph_wall_pressure(S->rate[s].drho, S->rate[s].mu), par->rho0, par->B, par->gamma);
+      if (cl->src[s] < cl->nowned)
+        rho[s] = sph_eos_density(sph_wall_pressure(S->rate[s].drho, S->rate[s].mu), par->rho0, par->B, par->gamma);
   PetscFunctionReturn(0);
 }
 
@@ -251,26 +285,34 @@ typedef struct {
   int            kernel;
 } CorrCtx;
 
-static inline __attribute__((always_inline)) void PairCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+static inline __attribute__((always_inline)) void PairCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx,
+                                                                 PetscReal dy, PetscReal r2)
 {
   CorrCtx *c = (CorrCtx *)ctx;
-  sph_iact_correction(c->kernel, c->h, &c->part[i], &c->part[j], dx, dy, r2, &c->M[3 * i], &c->M[3 * j], &c->G[i], &c->G[j]);
+  sph_iact_correction(c->kernel, c->h, &c->part[i], &c->part[j], dx, dy, r2, &c->M[3 * i], &c->M[3 * j], &c->G[i],
+                      &c->G[j]);
 }
 
 static void SumsCorrection(const CellList *cl, PetscReal rc2, CorrCtx *c)
 {
-  if (cl->listed) CellListForEachListedPair(cl, rc2, c, PairCorrection);
-  else CellListForEachPair(cl, rc2, c, PairCorrection);
+  if (cl->listed)
+    CellListForEachListedPair(cl, rc2, c, PairCorrection);
+  else
+    CellListForEachPair(cl, rc2, c, PairCorrection);
 }
 
-static inline __attribute__((always_inline)) void OneSidedCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+static inline __attribute__((always_inline)) void OneSidedCorrection(void *ctx, PetscInt i, PetscInt j, PetscReal dx,
+                                                                     PetscReal dy, PetscReal r2)
 {
-  CorrCtx  *c = (CorrCtx *)ctx;
+  CorrCtx  *c     = (CorrCtx *)ctx;
   PetscReal Mj[3] = {0, 0, 0}, Gj = 0;
   sph_iact_correction(c->kernel, c->h, &c->part[i], &c->part[j], dx, dy, r2, &c->M[3 * i], Mj, &c->G[i], &Gj);
 }
 
-static void OrderedCorrection(const CellList *cl, const SPHSlots *S, PetscReal rc2, CorrCtx *c) { CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSidedCorrection); }
+static void OrderedCorrection(const CellList *cl, const SPHSlots *S, PetscReal rc2, CorrCtx *c)
+{
+  CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, c, OneSidedCorrection);
+}
 
 PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHParams *par)
 {
@@ -286,10 +328,12 @@ PetscErrorCode SPHComputeCorrection(SPHSlots *S, const CellList *cl, const SPHPa
   c.h      = par->h;
   c.kernel = (int)par->kernel;
   c.M      = S->L;
-  c.G    = S->L + 3 * S->Lcap;
+  c.G      = S->L + 3 * S->Lcap;
   PetscCall(PetscArrayzero(S->L, 4 * S->Lcap));
-  if (S->ordered) OrderedCorrection(cl, S, 4.0 * par->h * par->h, &c);
-  else SumsCorrection(cl, 4.0 * par->h * par->h, &c);
+  if (S->ordered)
+    OrderedCorrection(cl, S, 4.0 * par->h * par->h, &c);
+  else
+    SumsCorrection(cl, 4.0 * par->h * par->h, &c);
   for (PetscInt q = 0; q < cl->nowned; q++) {
     const PetscInt s = cl->slot[q];
     sph_correction_finish(&S->L[3 * s], c.G[s], &S->part[s], (int)par->kernel, par->h);
@@ -304,21 +348,26 @@ typedef struct {
   int            kernel;
 } ShiftCtx;
 
-static inline __attribute__((always_inline)) void PairShift(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+static inline __attribute__((always_inline)) void PairShift(void *ctx, PetscInt i, PetscInt j, PetscReal dx,
+                                                            PetscReal dy, PetscReal r2)
 {
-  ShiftCtx *c = (ShiftCtx *)ctx;
-  const SPHPart *a = &c->part[i], *b = &c->part[j];
+  ShiftCtx       *c = (ShiftCtx *)ctx;
+  const SPHPart  *a = &c->part[i], *b = &c->part[j];
   const PetscReal fa[3] = {a->vx, a->vy, a->rho}, fb[3] = {b->vx, b->vy, b->rho};
-  sph_iact_shift(sph_kern_f(c->kernel, PetscSqrtReal(r2), c->h), dx, dy, a->m / a->rho, b->m / b->rho, a->kind == SPH_KIND_FLUID && b->kind == SPH_KIND_FLUID, fa, fb, &c->s[SPH_SHIFT_SUMS * i], &c->s[SPH_SHIFT_SUMS * j]);
+  sph_iact_shift(sph_kern_f(c->kernel, PetscSqrtReal(r2), c->h), dx, dy, a->m / a->rho, b->m / b->rho,
+                 a->kind == SPH_KIND_FLUID && b->kind == SPH_KIND_FLUID, fa, fb, &c->s[SPH_SHIFT_SUMS * i],
+                 &c->s[SPH_SHIFT_SUMS * j]);
 }
 
-static inline __attribute__((always_inline)) void OneSidedShift(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+static inline __attribute__((always_inline)) void OneSidedShift(void *ctx, PetscInt i, PetscInt j, PetscReal dx,
+                                                                PetscReal dy, PetscReal r2)
 {
-  ShiftCtx *c = (ShiftCtx *)ctx;
-  const SPHPart *a = &c->part[i], *b = &c->part[j];
+  ShiftCtx       *c = (ShiftCtx *)ctx;
+  const SPHPart  *a = &c->part[i], *b = &c->part[j];
   const PetscReal fa[3] = {a->vx, a->vy, a->rho}, fb[3] = {b->vx, b->vy, b->rho};
   PetscReal       unused[SPH_SHIFT_SUMS];
-  sph_iact_shift(sph_kern_f(c->kernel, PetscSqrtReal(r2), c->h), dx, dy, a->m / a->rho, b->m / b->rho, a->kind == SPH_KIND_FLUID && b->kind == SPH_KIND_FLUID, fa, fb, &c->s[SPH_SHIFT_SUMS * i], unused);
+  sph_iact_shift(sph_kern_f(c->kernel, PetscSqrtReal(r2), c->h), dx, dy, a->m / a->rho, b->m / b->rho,
+                 a->kind == SPH_KIND_FLUID && b->kind == SPH_KIND_FLUID, fa, fb, &c->s[SPH_SHIFT_SUMS * i], unused);
 }
 
 PetscErrorCode SPHComputeShift(SPHSlots *S, const CellList *cl, const SPHParams *par)
@@ -337,15 +386,23 @@ PetscErrorCode SPHComputeShift(SPHSlots *S, const CellList *cl, const SPHParams 
   c.s      = S->shift;
   c.h      = par->h;
   c.kernel = (int)par->kernel;
-  if (S->ordered) CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, &c, OneSidedShift);
-  else if (cl->listed) CellListForEachListedPair(cl, rc2, &c, PairShift);
-  else CellListForEachPair(cl, rc2, &c, PairShift);
+  if (S->ordered)
+    CellListForEachNeighbourInOrder(cl, S->gid, S->nbr, rc2, 0, &c, OneSidedShift);
+  else if (cl->listed)
+    CellListForEachListedPair(cl, rc2, &c, PairShift);
+  else
+    CellListForEachPair(cl, rc2, &c, PairShift);
   PetscFunctionReturn(0);
 }
 
-static inline __attribute__((always_inline)) void PairCount(void *ctx, PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2)
+static inline __attribute__((always_inline)) void PairCount(void *ctx, PetscInt i, PetscInt j, PetscReal dx,
+                                                            PetscReal dy, PetscReal r2)
 {
-  (void)i; (void)j; (void)dx; (void)dy; (void)r2;
+  (void)i;
+  (void)j;
+  (void)dx;
+  (void)dy;
+  (void)r2;
   (*(PetscInt64 *)ctx)++;
 }
 
@@ -371,17 +428,31 @@ const char *SPHRatesLoop(const SPHParams *par)
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
 {
   static void (*const sums[2][4][3])(const CellList *, PetscReal, RatesCtx *) = {
-    {{SumsInviscid, SumsInviscidMC, SumsInviscidMCH}, {SumsViscous, SumsViscousMC, SumsViscousMCH}, {SumsLaminar, SumsLaminarMC, SumsLaminarMCH}, {SumsViscousLaminar, SumsViscousLaminarMC, SumsViscousLaminarMCH}},
-    {{SumsInviscidK, SumsInviscidMCK, SumsInviscidMCHK}, {SumsViscousK, SumsViscousMCK, SumsViscousMCHK}, {SumsLaminarK, SumsLaminarMCK, SumsLaminarMCHK}, {SumsViscousLaminarK, SumsViscousLaminarMCK, SumsViscousLaminarMCHK}}};
+      {{SumsInviscid, SumsInviscidMC, SumsInviscidMCH},
+       {SumsViscous, SumsViscousMC, SumsViscousMCH},
+       {SumsLaminar, SumsLaminarMC, SumsLaminarMCH},
+       {SumsViscousLaminar, SumsViscousLaminarMC, SumsViscousLaminarMCH}},
+      {{SumsInviscidK, SumsInviscidMCK, SumsInviscidMCHK},
+       {SumsViscousK, SumsViscousMCK, SumsViscousMCHK},
+       {SumsLaminarK, SumsLaminarMCK, SumsLaminarMCHK},
+       {SumsViscousLaminarK, SumsViscousLaminarMCK, SumsViscousLaminarMCHK}}};
   static void (*const ordered[2][4][3])(const CellList *, const SPHSlots *, PetscReal, RatesCtx *) = {
-    {{OrderedInviscid, OrderedInviscidMC, OrderedInviscidMCH}, {OrderedViscous, OrderedViscousMC, OrderedViscousMCH}, {OrderedLaminar, OrderedLaminarMC, OrderedLaminarMCH}, {OrderedViscousLaminar, OrderedViscousLaminarMC, OrderedViscousLaminarMCH}},
-    {{OrderedInviscidK, OrderedInviscidMCK, OrderedInviscidMCHK}, {OrderedViscousK, OrderedViscousMCK, OrderedViscousMCHK}, {OrderedLaminarK, OrderedLaminarMCK, OrderedLaminarMCHK}, {OrderedViscousLaminarK, OrderedViscousLaminarMCK, OrderedViscousLaminarMCHK}}};
+      {{OrderedInviscid, OrderedInviscidMC, OrderedInviscidMCH},
+       {OrderedViscous, OrderedViscousMC, OrderedViscousMCH},
+       {OrderedLaminar, OrderedLaminarMC, OrderedLaminarMCH},
+       {OrderedViscousLaminar, OrderedViscousLaminarMC, OrderedViscousLaminarMCH}},
+      {{OrderedInviscidK, OrderedInviscidMCK, OrderedInviscidMCHK},
+       {OrderedViscousK, OrderedViscousMCK, OrderedViscousMCHK},
+       {OrderedLaminarK, OrderedLaminarMCK, OrderedLaminarMCHK},
+       {OrderedViscousLaminarK, OrderedViscousLaminarMCK, OrderedViscousLaminarMCHK}}};
   RatesCtx        c;
-  const PetscReal rc2 = 4.0 * par->h * par->h;
-  const int       visc = (par->alpha > 0 || par->beta > 0 ? 1 : 0) | (par->nu > 0 ? 2 : 0), diff = par->delta > 0 ? (par->delta_hydrostatic ? 2 : 1) : 0;
+  const PetscReal rc2  = 4.0 * par->h * par->h;
+  const int       visc = (par->alpha > 0 || par->beta > 0 ? 1 : 0) | (par->nu > 0 ? 2 : 0),
+            diff       = par->delta > 0 ? (par->delta_hydrostatic ? 2 : 1) : 0;
 
   PetscFunctionBeginUser;
-  PetscCheck(!par->kgc || S->Lcap >= S->cap, PETSC_COMM_SELF, PETSC_ERR_ORDER, "-sph_kgc: SPHComputeCorrection must run before SPHComputeRates");
+  PetscCheck(!par->kgc || S->Lcap >= S->cap, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+             "-sph_kgc: SPHComputeCorrection must run before SPHComputeRates");
   for (PetscInt s = 0; s < cl->n; s++) {
     S->part[s].p = sph_eos_pressure(S->part[s].rho, par->rho0, par->B, par->gamma);
     sph_part_derive(&S->part[s]);
@@ -392,14 +463,20 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   c.L    = S->L;
   SPHIactConstsSet(par, f, &c.k);
 #if SPH_HAVE_IACT4
-  static void (*const sums4[4][3])(const CellList *, PetscReal, RatesCtx *) = {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH}, {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH}, {Sums4Laminar, Sums4LaminarMC, Sums4LaminarMCH}, {Sums4ViscousLaminar, Sums4ViscousLaminarMC, Sums4ViscousLaminarMCH}};
+  static void (*const sums4[4][3])(const CellList *, PetscReal,
+                                   RatesCtx *) = {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH},
+                                                  {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH},
+                                                  {Sums4Laminar, Sums4LaminarMC, Sums4LaminarMCH},
+                                                  {Sums4ViscousLaminar, Sums4ViscousLaminarMC, Sums4ViscousLaminarMCH}};
   if (par->simd && cl->listed && !S->ordered && !par->kgc) {
     sums4[visc][diff](cl, rc2, &c);
     PetscFunctionReturn(0);
   }
 #endif
-  if (S->ordered) ordered[par->kgc ? 1 : 0][visc][diff](cl, S, rc2, &c);
-  else sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
+  if (S->ordered)
+    ordered[par->kgc ? 1 : 0][visc][diff](cl, S, rc2, &c);
+  else
+    sums[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
   PetscFunctionReturn(0);
 }
 

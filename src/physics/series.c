@@ -30,8 +30,8 @@ int sph_series_create(int n, const double *t, const double *y, SPHSeries *s)
     const double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k];
     const double rhs = 6.0 * ((y[k + 1] - y[k]) / h1 - (y[k] - y[k - 1]) / h0);
     const double piv = 2.0 * (h0 + h1) - h0 * c[k - 1];
-    c[k]    = h1 / piv;
-    s->m[k] = (rhs - h0 * s->m[k - 1]) / piv;
+    c[k]             = h1 / piv;
+    s->m[k]          = (rhs - h0 * s->m[k - 1]) / piv;
   }
   s->m[n - 1] = 0;
   for (int k = n - 2; k > 0; k--) s->m[k] -= c[k] * s->m[k + 1];
@@ -50,13 +50,17 @@ void sph_series_eval(const SPHSeries *s, double t, double *y, double *dy, double
   double v = 0, d = 0, d2 = 0;
   int    lo = 0, hi = s->n - 1;
 
-  if (t <= s->t[0]) v = s->y[0];
-  else if (t >= s->t[hi]) v = s->y[hi];
+  if (t <= s->t[0])
+    v = s->y[0];
+  else if (t >= s->t[hi])
+    v = s->y[hi];
   else {
     while (hi - lo > 1) { /* bisection: the interval [t_lo, t_hi] holding t */
       const int mid = (lo + hi) / 2;
-      if (s->t[mid] <= t) lo = mid;
-      else hi = mid;
+      if (s->t[mid] <= t)
+        lo = mid;
+      else
+        hi = mid;
     }
     const double h = s->t[hi] - s->t[lo], a = (s->t[hi] - t) / h, b = (t - s->t[lo]) / h;
     const double ma = s->m[lo], mb = s->m[hi];

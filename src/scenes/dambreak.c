@@ -27,9 +27,11 @@ static PetscErrorCode DamBreakLay(Scene *scene, const SPHParams *par, ParticleSi
 
   PetscFunctionBeginUser;
   /* a column in free fall carries no pressure: a lifted one starts at rest density */
-  PetscCall(TankLayFluidBlock(par, 0.0, c->a, c->drop, c->drop + c->height, c->drop == 0 ? PETSC_TRUE : PETSC_FALSE, sink));
+  PetscCall(
+      TankLayFluidBlock(par, 0.0, c->a, c->drop, c->drop + c->height, c->drop == 0 ? PETSC_TRUE : PETSC_FALSE, sink));
   PetscCall(TankLayWalls(&c->tank, par, DamBreakSurface, c, sink));
-  for (PetscInt o = 0; o < c->nobst; o++) PetscCall(SolidLayPolygon(&c->obst[o], par, c->obst_body[o], NULL, NULL, sink));
+  for (PetscInt o = 0; o < c->nobst; o++)
+    PetscCall(SolidLayPolygon(&c->obst[o], par, c->obst_body[o], NULL, NULL, sink));
   PetscFunctionReturn(0);
 }
 
@@ -42,14 +44,15 @@ static PetscBool DamBreakLeaked(const Scene *scene, PetscReal t, PetscReal x, Pe
 
 /* The front is the leading edge of the foremost fluid particle's cell (x + dx/2), so Z = 1 at t = 0; particles
    that splashed over the end wall do not count. */
-static PetscErrorCode DamBreakMonitor(Scene *scene, const SPHParams *par, const ParticleView *P, PetscReal t, PetscBool final)
+static PetscErrorCode DamBreakMonitor(Scene *scene, const SPHParams *par, const ParticleView *P, PetscReal t,
+                                      PetscBool final)
 {
-  DamBreakCtx *c = (DamBreakCtx *)scene->ctx;
+  DamBreakCtx *c   = (DamBreakCtx *)scene->ctx;
   PetscReal    loc = -PETSC_MAX_REAL, xf;
   PetscMPIInt  rank;
 
   PetscFunctionBeginUser;
-  (void)final;
+  (void) final;
   for (PetscInt p = 0; p < P->n; p++)
     if (P->kind[p] == SPH_KIND_FLUID && P->x[2 * p] <= scene->tank_hi[0] && P->x[2 * p] > loc) loc = P->x[2 * p];
   PetscCallMPI(MPI_Allreduce(&loc, &xf, 1, MPIU_REAL, MPI_MAX, P->comm));
@@ -57,7 +60,8 @@ static PetscErrorCode DamBreakMonitor(Scene *scene, const SPHParams *par, const 
   xf += 0.5 * par->dx;
   if (rank == 0) {
     PetscCall(SceneOpenCSV(par, "front.csv", "t,x_front,T,Z", &c->front));
-    fprintf(c->front, "%.8e,%.8e,%.6f,%.6f\n", (double)t, (double)xf, (double)(t * PetscSqrtReal(2.0 * par->g / c->a)), (double)(xf / c->a));
+    fprintf(c->front, "%.8e,%.8e,%.6f,%.6f\n", (double)t, (double)xf, (double)(t * PetscSqrtReal(2.0 * par->g / c->a)),
+            (double)(xf / c->a));
     fflush(c->front);
   }
   PetscFunctionReturn(0);
@@ -79,9 +83,13 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, NULL, "Dam break", "sphwave");
-  PetscCall(PetscOptionsReal("-dambreak_width", "Column width a (m), rounded to a multiple of -sph_dx", "", a, &a, NULL));
+  PetscCall(
+      PetscOptionsReal("-dambreak_width", "Column width a (m), rounded to a multiple of -sph_dx", "", a, &a, NULL));
   PetscCall(PetscOptionsReal("-dambreak_height", "Column height (m); default 2a", "", height, &height, NULL));
-  PetscCall(PetscOptionsReal("-dambreak_drop", "Height of the column's base above the bed (m), rounded to a multiple of -sph_dx; 0 (default) stands it on the bed", "", drop, &drop, NULL));
+  PetscCall(PetscOptionsReal("-dambreak_drop",
+                             "Height of the column's base above the bed (m), rounded to a multiple of -sph_dx; 0 "
+                             "(default) stands it on the bed",
+                             "", drop, &drop, NULL));
   PetscOptionsEnd();
   PetscCheck(drop >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dambreak_drop %g must be >= 0 m", (double)drop);
   PetscCheck(a > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-dambreak_width %g must be > 0 m", (double)a);
@@ -91,7 +99,10 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
   c->a      = PetscMax(1.0, round(a / par->dx)) * par->dx;
   c->height = PetscMax(1.0, round(height / par->dx)) * par->dx;
   c->drop   = round(drop / par->dx) * par->dx;
-  PetscCheck(c->a < c->tank.length && c->drop + c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "The column (-dambreak_width %g, -dambreak_height %g, -dambreak_drop %g m) must fit in the tank (-tank_length %g, -tank_height %g m)", (double)c->a, (double)c->height, (double)c->drop, (double)c->tank.length, (double)c->tank.height);
+  PetscCheck(c->a < c->tank.length && c->drop + c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "The column (-dambreak_width %g, -dambreak_height %g, -dambreak_drop %g m) must fit in the tank "
+             "(-tank_length %g, -tank_height %g m)",
+             (double)c->a, (double)c->height, (double)c->drop, (double)c->tank.length, (double)c->tank.height);
   scene->ctx        = c;
   scene->H          = c->drop + c->height; /* B from the largest speed, sqrt(2 g H), that the fall reaches */
   scene->lay        = DamBreakLay;
@@ -110,8 +121,12 @@ PetscErrorCode SceneCreate_DamBreak(MPI_Comm comm, const SPHParams *par, Scene *
     PetscReal clear = PETSC_MAX_REAL;
     /* the column's lattice must sit half a spacing or more clear of every obstacle */
     for (PetscInt j = (PetscInt)round(c->drop / par->dx); (j + 0.5) * par->dx < c->drop + c->height; j++)
-      for (PetscInt i = 0; (i + 0.5) * par->dx < c->a; i++) clear = PetscMin(clear, sph_polygon_signed_distance(&c->obst[o], (i + 0.5) * par->dx, (j + 0.5) * par->dx));
-    PetscCheck(clear >= 0.5 * par->dx * (1.0 - 1e-9), comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacle %" PetscInt_FMT " overlaps the column (x in [0, %g] m, y in [%g, %g] m): move it at least half a spacing (%g m) away", o + 1, (double)c->a, (double)c->drop, (double)(c->drop + c->height), (double)(0.5 * par->dx));
+      for (PetscInt i = 0; (i + 0.5) * par->dx < c->a; i++)
+        clear = PetscMin(clear, sph_polygon_signed_distance(&c->obst[o], (i + 0.5) * par->dx, (j + 0.5) * par->dx));
+    PetscCheck(clear >= 0.5 * par->dx * (1.0 - 1e-9), comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "Obstacle %" PetscInt_FMT
+               " overlaps the column (x in [0, %g] m, y in [%g, %g] m): move it at least half a spacing (%g m) away",
+               o + 1, (double)c->a, (double)c->drop, (double)(c->drop + c->height), (double)(0.5 * par->dx));
     PetscCall(PetscSNPrintf(name, sizeof(name), "obstacle%" PetscInt_FMT, o + 1));
     PetscCall(SceneAddBody(comm, scene, name, PETSC_FALSE, &c->obst_body[o]));
   }

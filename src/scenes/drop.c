@@ -16,19 +16,21 @@ static PetscErrorCode DropLay(Scene *scene, const SPHParams *par, ParticleSink *
 
   PetscFunctionBeginUser;
   /* in free fall there is no pressure: the block starts at rest density, at rest */
-  PetscCall(TankLayFluidBlock(par, c->x - 0.5 * c->width, c->x + 0.5 * c->width, c->base, c->base + c->height, PETSC_FALSE, sink));
+  PetscCall(TankLayFluidBlock(par, c->x - 0.5 * c->width, c->x + 0.5 * c->width, c->base, c->base + c->height,
+                              PETSC_FALSE, sink));
   PetscCall(TankLayWalls(&c->tank, par, NULL, NULL, sink));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode DropMonitor(Scene *scene, const SPHParams *par, const ParticleView *P, PetscReal t, PetscBool final)
+static PetscErrorCode DropMonitor(Scene *scene, const SPHParams *par, const ParticleView *P, PetscReal t,
+                                  PetscBool final)
 {
-  DropCtx    *c = (DropCtx *)scene->ctx;
+  DropCtx    *c      = (DropCtx *)scene->ctx;
   PetscReal   sum[3] = {0, 0, 0}, ext[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}; /* count, sum y, sum vy; -min y, max y */
   PetscMPIInt rank;
 
   PetscFunctionBeginUser;
-  (void)final;
+  (void) final;
   for (PetscInt p = 0; p < P->n; p++)
     if (P->kind[p] == SPH_KIND_FLUID) {
       const PetscReal y = P->x[2 * p + 1];
@@ -43,7 +45,8 @@ static PetscErrorCode DropMonitor(Scene *scene, const SPHParams *par, const Part
   PetscCallMPI(MPI_Comm_rank(P->comm, &rank));
   if (rank == 0 && sum[0] > 0) {
     PetscCall(SceneOpenCSV(par, "drop.csv", "t,n_fluid,y_centroid,vy_mean,y_min,y_max", &c->csv));
-    fprintf(c->csv, "%.8e,%.0f,%.8e,%.8e,%.8e,%.8e\n", (double)t, (double)sum[0], (double)(sum[1] / sum[0]), (double)(sum[2] / sum[0]), (double)ext[0], (double)-ext[1]);
+    fprintf(c->csv, "%.8e,%.0f,%.8e,%.8e,%.8e,%.8e\n", (double)t, (double)sum[0], (double)(sum[1] / sum[0]),
+            (double)(sum[2] / sum[0]), (double)ext[0], (double)-ext[1]);
     fflush(c->csv);
   }
   PetscFunctionReturn(0);
@@ -71,12 +74,21 @@ PetscErrorCode SceneCreate_Drop(MPI_Comm comm, const SPHParams *par, Scene *scen
   c->height = 0.1;
   c->base   = 0.1;
   PetscOptionsBegin(comm, NULL, "Dropping column", "sphwave");
-  PetscCall(PetscOptionsReal("-drop_width", "Width of the block (m), rounded to a multiple of -sph_dx (one spacing: a single column of particles)", "", c->width, &c->width, NULL));
-  PetscCall(PetscOptionsReal("-drop_height", "Height of the block (m), rounded to a multiple of -sph_dx (one spacing: a single row)", "", c->height, &c->height, NULL));
-  PetscCall(PetscOptionsReal("-drop_base", "Height of the block's base above the bed (m), rounded to a multiple of -sph_dx", "", c->base, &c->base, NULL));
-  PetscCall(PetscOptionsReal("-drop_x", "Centre of the block (m); default the middle of the tank", "", c->x, &c->x, NULL));
+  PetscCall(PetscOptionsReal(
+      "-drop_width",
+      "Width of the block (m), rounded to a multiple of -sph_dx (one spacing: a single column of particles)", "",
+      c->width, &c->width, NULL));
+  PetscCall(PetscOptionsReal("-drop_height",
+                             "Height of the block (m), rounded to a multiple of -sph_dx (one spacing: a single row)",
+                             "", c->height, &c->height, NULL));
+  PetscCall(PetscOptionsReal("-drop_base",
+                             "Height of the block's base above the bed (m), rounded to a multiple of -sph_dx", "",
+                             c->base, &c->base, NULL));
+  PetscCall(
+      PetscOptionsReal("-drop_x", "Centre of the block (m); default the middle of the tank", "", c->x, &c->x, NULL));
   PetscOptionsEnd();
-  PetscCheck(c->width > 0 && c->height > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-drop_width %g and -drop_height %g must be > 0 m", (double)c->width, (double)c->height);
+  PetscCheck(c->width > 0 && c->height > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-drop_width %g and -drop_height %g must be > 0 m", (double)c->width, (double)c->height);
   PetscCheck(c->base >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-drop_base %g must be >= 0 m", (double)c->base);
   c->width  = PetscMax(1.0, round(c->width / dx)) * dx;
   c->height = PetscMax(1.0, round(c->height / dx)) * dx;
@@ -84,8 +96,13 @@ PetscErrorCode SceneCreate_Drop(MPI_Comm comm, const SPHParams *par, Scene *scen
   if (c->x < 0) c->x = 0.5 * c->tank.length;
   /* the block's left edge on the lattice, so that a width of one spacing is one column of particles */
   c->x = (round((c->x - 0.5 * c->width) / dx)) * dx + 0.5 * c->width;
-  PetscCheck(c->x - 0.5 * c->width >= 0 && c->x + 0.5 * c->width <= c->tank.length && c->base + c->height <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "The block (-drop_x %g, -drop_width %g, -drop_height %g, -drop_base %g m) must fit in the tank (-tank_length %g, -tank_height %g m)", (double)c->x, (double)c->width, (double)c->height, (double)c->base, (double)c->tank.length, (double)c->tank.height);
+  PetscCheck(c->x - 0.5 * c->width >= 0 && c->x + 0.5 * c->width <= c->tank.length &&
+                 c->base + c->height <= c->tank.height,
+             comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "The block (-drop_x %g, -drop_width %g, -drop_height %g, -drop_base %g m) must fit in the tank "
+             "(-tank_length %g, -tank_height %g m)",
+             (double)c->x, (double)c->width, (double)c->height, (double)c->base, (double)c->tank.length,
+             (double)c->tank.height);
   scene->ctx        = c;
   scene->H          = c->base + c->height; /* B from the speed of the fall, sqrt(2 g H) */
   scene->lay        = DropLay;

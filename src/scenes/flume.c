@@ -9,16 +9,16 @@
 
 typedef struct {
   TankGeometry tank;
-  PetscReal    depth;           /* still-water depth d, m */
+  PetscReal    depth; /* still-water depth d, m */
   PetscBool    roof;
   Wavemaker    wm;
-  PetscInt     nsolid;          /* solids[0] is the beach when there is one */
+  PetscInt     nsolid; /* solids[0] is the beach when there is one */
   SPHPolygon   solid[FLUME_MAX_SOLIDS];
   PetscInt     solid_body[FLUME_MAX_SOLIDS];
-  PetscReal    sol_H, sol_x0;   /* solitary wave in the basin: height (m; 0 none) and crest position (m) */
-  PetscBool    sol_linear;      /* its velocity from u = c eta/d instead of c eta/(d + eta) */
-  PetscInt     back_cols;       /* bed columns behind the paddle's rest position */
-  PetscInt     pack;            /* packing iterations against the solids; 0: lattice with half-spacing clearance */
+  PetscReal    sol_H, sol_x0; /* solitary wave in the basin: height (m; 0 none) and crest position (m) */
+  PetscBool    sol_linear;    /* its velocity from u = c eta/d instead of c eta/(d + eta) */
+  PetscInt     back_cols;     /* bed columns behind the paddle's rest position */
+  PetscInt     pack;          /* packing iterations against the solids; 0: lattice with half-spacing clearance */
   PetscReal    dx;
 } FlumeCtx;
 
@@ -31,8 +31,10 @@ static PetscReal FlumeSurface(void *ctx, PetscReal x)
 static void FlumeInitialVelocity(Scene *scene, const SPHParams *par, PetscReal x, PetscReal y, PetscReal v[2])
 {
   const FlumeCtx *c = (const FlumeCtx *)scene->ctx;
-  if (c->sol_linear) sph_solitary_velocity_linear(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
-  else sph_solitary_velocity(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
+  if (c->sol_linear)
+    sph_solitary_velocity_linear(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
+  else
+    sph_solitary_velocity(c->sol_H, c->depth, par->g, x - c->sol_x0, y, &v[0], &v[1]);
 }
 
 /* Signed distance to the nearest solid (beach, obstacles): positive in the fluid. */
@@ -89,9 +91,9 @@ static PetscErrorCode FlumeLayWalls(Scene *scene, const FlumeCtx *c, const SPHPa
     PetscCall(PetscStrcmp(scene->body[b].name, "end_wall", &e));
     if (e) endwall = b;
   }
-#define EMIT(I, J, KIND, BODY) \
-  do { \
-    const PetscReal x_ = ((I) + 0.5) * dx, y_ = ((J) + 0.5) * dx; \
+#define EMIT(I, J, KIND, BODY)                                                                                  \
+  do {                                                                                                          \
+    const PetscReal x_ = ((I) + 0.5) * dx, y_ = ((J) + 0.5) * dx;                                               \
     PetscCall(sink->emit(sink, x_, y_, KIND, BODY, HydrostaticDensity(par, FlumeSurface((void *)c, x_) - y_))); \
   } while (0)
   /* a piston reaches down through the bed rows, so no fluid can slip between its foot and the bed */
@@ -122,7 +124,8 @@ typedef struct {
   PetscInt  *kind, *body;
 } PointBuffer;
 
-static PetscErrorCode BufferEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscInt body, PetscReal rho)
+static PetscErrorCode BufferEmit(ParticleSink *sink, PetscReal x, PetscReal y, PetscInt kind, PetscInt body,
+                                 PetscReal rho)
 {
   PointBuffer *B = (PointBuffer *)sink->ctx;
 
@@ -139,7 +142,11 @@ static PetscErrorCode BufferEmit(ParticleSink *sink, PetscReal x, PetscReal y, P
     PetscCall(PetscFree5(B->x, B->y, B->rho, B->kind, B->body));
     *B = N;
   }
-  B->x[B->n] = x; B->y[B->n] = y; B->rho[B->n] = rho; B->kind[B->n] = kind; B->body[B->n] = body;
+  B->x[B->n]    = x;
+  B->y[B->n]    = y;
+  B->rho[B->n]  = rho;
+  B->kind[B->n] = kind;
+  B->body[B->n] = body;
   B->n++;
   PetscFunctionReturn(0);
 }
@@ -172,13 +179,15 @@ static PetscErrorCode FlumePack(const FlumeCtx *c, const SPHParams *par, PointBu
   S.x = B->x;
   S.y = B->y;
   PetscCall(PetscMalloc1(S.n, &S.movable));
-  for (PetscInt p = 0; p < S.n; p++) S.movable[p] = B->kind[p] == SPH_KIND_FLUID && FlumeClearance((void *)c, B->x[p], B->y[p]) < band;
+  for (PetscInt p = 0; p < S.n; p++)
+    S.movable[p] = B->kind[p] == SPH_KIND_FLUID && FlumeClearance((void *)c, B->x[p], B->y[p]) < band;
   PetscCall(SPHPack(&S, dx, c->pack, FlumeClearance, (void *)c, 0.25 * dx, &done, &last));
   for (PetscInt p = 0; p < S.n; p++)
     if (S.movable[p]) B->rho[p] = HydrostaticDensity(par, FlumeSurface((void *)c, B->x[p]) - B->y[p]);
   PetscCall(PetscFree(S.movable));
   B->n = n0; /* drop the virtual points (they were appended last) */
-  PetscCall(PetscInfo(NULL, "Packing against the solids: %" PetscInt_FMT " iterations, last largest move %g dx\n", done, (double)(last / dx)));
+  PetscCall(PetscInfo(NULL, "Packing against the solids: %" PetscInt_FMT " iterations, last largest move %g dx\n", done,
+                      (double)(last / dx)));
   PetscFunctionReturn(0);
 }
 
@@ -192,7 +201,8 @@ static PetscErrorCode FlumeLay(Scene *scene, const SPHParams *par, ParticleSink 
   PetscCall(PetscMemzero(&B, sizeof(B)));
   PetscCall(FlumeLayFluid(c, par, &bs));
   PetscCall(FlumeLayWalls(scene, c, par, &bs));
-  for (PetscInt s = 0; s < c->nsolid; s++) PetscCall(SolidLayPolygon(&c->solid[s], par, c->solid_body[s], FlumeSurface, c, &bs));
+  for (PetscInt s = 0; s < c->nsolid; s++)
+    PetscCall(SolidLayPolygon(&c->solid[s], par, c->solid_body[s], FlumeSurface, c, &bs));
   if (c->pack && c->nsolid) PetscCall(FlumePack(c, par, &B));
   for (PetscInt p = 0; p < B.n; p++) PetscCall(sink->emit(sink, B.x[p], B.y[p], B.kind[p], B.body[p], B.rho[p]));
   PetscCall(PetscFree5(B.x, B.y, B.rho, B.kind, B.body));
@@ -232,8 +242,9 @@ static PetscBool FlumeLeaked(const Scene *scene, PetscReal t, PetscReal x, Petsc
    wall, the roof, the beach and the obstacles. */
 static PetscErrorCode FlumeAddSolids(Scene *scene, const FlumeCtx *c, const SPHParams *par)
 {
-  const PetscReal dx = par->dx, w = par->wall_rows * dx, L = c->tank.length, Ht = c->tank.height, x0 = -w - c->back_cols * dx;
-  SPHPolygon      P;
+  const PetscReal dx = par->dx, w = par->wall_rows * dx, L = c->tank.length, Ht = c->tank.height,
+                  x0 = -w - c->back_cols * dx;
+  SPHPolygon P;
 
   PetscFunctionBeginUser;
   sph_polygon_rect(x0, -w, L + w, 0.0, &P); /* bed */
@@ -275,13 +286,13 @@ static PetscErrorCode FlumeAddSolids(Scene *scene, const FlumeCtx *c, const SPHP
 
 PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *scene)
 {
-  FlumeCtx  *c;
-  PetscReal  toe = -1, cot = 19.85, hd = 0, x0 = -1;
-  const char *solvel[] = {"flux", "linear"};
-  PetscInt    isolvel  = 0;
-  PetscBool  has_toe = PETSC_FALSE;
-  PetscInt   nobst   = 0, body;
-  const PetscReal dx = par->dx;
+  FlumeCtx       *c;
+  PetscReal       toe = -1, cot = 19.85, hd = 0, x0 = -1;
+  const char     *solvel[] = {"flux", "linear"};
+  PetscInt        isolvel  = 0;
+  PetscBool       has_toe  = PETSC_FALSE;
+  PetscInt        nobst    = 0, body;
+  const PetscReal dx       = par->dx;
 
   PetscFunctionBeginUser;
   PetscCall(PetscNew(&c));
@@ -291,44 +302,79 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 4.0, 0.5));
   c->depth = 0.2;
   PetscOptionsBegin(comm, NULL, "Flume (numerical wave tank)", "sphwave");
-  PetscCall(PetscOptionsReal("-tank_depth", "Still-water depth d (m), rounded to a multiple of -sph_dx", "", c->depth, &c->depth, NULL));
-  PetscCall(PetscOptionsBool("-tank_roof", "Close the tank with a roof of boundary particles at -tank_height", "", c->roof, &c->roof, NULL));
-  PetscCall(PetscOptionsReal("-beach_toe", "Toe of a plane beach (m from the paddle's rest position); none if not given", "", toe, &toe, &has_toe));
-  PetscCall(PetscOptionsReal("-beach_cot", "Beach slope as cot(beta): 19.85 for a 1:19.85 beach (1)", "", cot, &cot, NULL));
-  PetscCall(PetscOptionsInt("-solid_pack", "Packing iterations that even out the fluid against the beach and the obstacles, so a slope holds the fluid as close as a flat bed does (1); 0: the plain lattice, half a spacing clear of them", "", c->pack, &c->pack, NULL));
-  PetscCall(PetscOptionsReal("-solitary_hd", "Solitary wave placed in the basin at t = 0: height over depth H/d (1); 0 for none; above 0.78 it breaks", "", hd, &hd, NULL));
-  PetscCall(PetscOptionsEList("-solitary_velocity", "Velocity of that wave at t = 0: flux, u = c eta/(d + eta) (a wave of permanent form); linear, u = c eta/d (the first-order relation: the crest faster by (d + H)/d)", "", solvel, 2, solvel[0], &isolvel, NULL));
-  PetscCall(PetscOptionsReal("-solitary_x", "Crest position of that wave at t = 0 (m); default: its front tail (eta/H = 0.002) at the left wall", "", x0, &x0, NULL));
+  PetscCall(PetscOptionsReal("-tank_depth", "Still-water depth d (m), rounded to a multiple of -sph_dx", "", c->depth,
+                             &c->depth, NULL));
+  PetscCall(PetscOptionsBool("-tank_roof", "Close the tank with a roof of boundary particles at -tank_height", "",
+                             c->roof, &c->roof, NULL));
+  PetscCall(PetscOptionsReal("-beach_toe",
+                             "Toe of a plane beach (m from the paddle's rest position); none if not given", "", toe,
+                             &toe, &has_toe));
+  PetscCall(
+      PetscOptionsReal("-beach_cot", "Beach slope as cot(beta): 19.85 for a 1:19.85 beach (1)", "", cot, &cot, NULL));
+  PetscCall(PetscOptionsInt(
+      "-solid_pack",
+      "Packing iterations that even out the fluid against the beach and the obstacles, so a slope holds the fluid as "
+      "close as a flat bed does (1); 0: the plain lattice, half a spacing clear of them",
+      "", c->pack, &c->pack, NULL));
+  PetscCall(PetscOptionsReal(
+      "-solitary_hd",
+      "Solitary wave placed in the basin at t = 0: height over depth H/d (1); 0 for none; above 0.78 it breaks", "", hd,
+      &hd, NULL));
+  PetscCall(PetscOptionsEList("-solitary_velocity",
+                              "Velocity of that wave at t = 0: flux, u = c eta/(d + eta) (a wave of permanent form); "
+                              "linear, u = c eta/d (the first-order relation: the crest faster by (d + H)/d)",
+                              "", solvel, 2, solvel[0], &isolvel, NULL));
+  PetscCall(PetscOptionsReal(
+      "-solitary_x",
+      "Crest position of that wave at t = 0 (m); default: its front tail (eta/H = 0.002) at the left wall", "", x0, &x0,
+      NULL));
   PetscOptionsEnd();
-  PetscCheck(c->depth > 0 && c->depth < c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_depth %g must be in (0, -tank_height = %g) m", (double)c->depth, (double)c->tank.height);
+  PetscCheck(c->depth > 0 && c->depth < c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-tank_depth %g must be in (0, -tank_height = %g) m", (double)c->depth, (double)c->tank.height);
   c->depth = PetscMax(1.0, round(c->depth / dx)) * dx;
-  PetscCheck(c->pack >= 0 && c->pack <= 10000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solid_pack %" PetscInt_FMT " must be in [0, 10000] iterations", c->pack);
+  PetscCheck(c->pack >= 0 && c->pack <= 10000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-solid_pack %" PetscInt_FMT " must be in [0, 10000] iterations", c->pack);
   PetscCheck(hd >= 0 && hd <= 2.0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solitary_hd %g must be in [0, 2]", (double)hd);
   c->sol_H      = hd * c->depth;
   c->sol_linear = isolvel == 1 ? PETSC_TRUE : PETSC_FALSE;
   if (c->sol_H > 0) {
     c->sol_x0 = x0 >= 0 ? x0 : 3.8 / sph_solitary_k(c->sol_H, c->depth);
-    PetscCheck(c->sol_x0 > 0 && c->sol_x0 < c->tank.length, comm, PETSC_ERR_ARG_OUTOFRANGE, "-solitary_x %g must be inside the tank (0, %g) m", (double)c->sol_x0, (double)c->tank.length);
-    PetscCheck(c->depth + c->sol_H < c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "The solitary crest d + H = %g m must be below -tank_height %g m", (double)(c->depth + c->sol_H), (double)c->tank.height);
+    PetscCheck(c->sol_x0 > 0 && c->sol_x0 < c->tank.length, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-solitary_x %g must be inside the tank (0, %g) m", (double)c->sol_x0, (double)c->tank.length);
+    PetscCheck(c->depth + c->sol_H < c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "The solitary crest d + H = %g m must be below -tank_height %g m", (double)(c->depth + c->sol_H),
+               (double)c->tank.height);
     scene->initial_velocity = FlumeInitialVelocity;
   }
   PetscCall(WavemakerFromOptions(comm, c->depth, par->g, &c->wm));
   { /* a solitary wave is all crest: its height must be resolved (periodic waves of a fraction of a spacing in height
        are right to within 10 % at 20 spacings per depth, input/piston.opts) */
-    const PetscReal Hw = c->sol_H > 0 ? c->sol_H : (c->wm.type != WAVEMAKER_NONE && c->wm.stroke_type == STROKE_SOLITARY ? c->wm.height : 0);
-    if (Hw > 0 && Hw < 5.0 * dx) PetscCall(PetscPrintf(comm, "sphwave: warning: the solitary wave's height %g m is %.2g particle spacings (-sph_dx %g); at least 5 are needed to resolve it\n", (double)Hw, (double)(Hw / dx), (double)dx));
+    const PetscReal Hw =
+        c->sol_H > 0 ? c->sol_H
+                     : (c->wm.type != WAVEMAKER_NONE && c->wm.stroke_type == STROKE_SOLITARY ? c->wm.height : 0);
+    if (Hw > 0 && Hw < 5.0 * dx)
+      PetscCall(PetscPrintf(comm,
+                            "sphwave: warning: the solitary wave's height %g m is %.2g particle spacings (-sph_dx %g); "
+                            "at least 5 are needed to resolve it\n",
+                            (double)Hw, (double)(Hw / dx), (double)dx));
   }
   scene->paddle_body = SPH_NO_BODY;
-  if (c->wm.type != WAVEMAKER_NONE) { /* the paddle's forward reach (at most the full stroke) stays clear of the beach or the far wall */
+  if (c->wm.type != WAVEMAKER_NONE) { /* the paddle's forward reach (at most the full stroke) stays clear of the beach
+                                         or the far wall */
     const PetscReal limit = has_toe ? toe : c->tank.length;
-    PetscCheck(c->wm.stroke + 2.0 * par->h < limit, comm, PETSC_ERR_ARG_OUTOFRANGE, "The wavemaker's stroke %g m would take the paddle to within 2h of %s at x = %g m: lower -wavemaker_height, -wavemaker_stroke or -wavemaker_hd, or move it farther", (double)c->wm.stroke, has_toe ? "the beach toe (-beach_toe)" : "the far wall (-tank_length)", (double)limit);
+    PetscCheck(c->wm.stroke + 2.0 * par->h < limit, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "The wavemaker's stroke %g m would take the paddle to within 2h of %s at x = %g m: lower "
+               "-wavemaker_height, -wavemaker_stroke or -wavemaker_hd, or move it farther",
+               (double)c->wm.stroke, has_toe ? "the beach toe (-beach_toe)" : "the far wall (-tank_length)",
+               (double)limit);
     PetscCall(SceneAddBody(comm, scene, "paddle", PETSC_TRUE, &scene->paddle_body));
     scene->motion = FlumeMotion;
     scene->paddle = FlumePaddle;
   }
   {
     const PetscBool periodic = c->wm.type != WAVEMAKER_NONE && c->wm.stroke_type == STROKE_PERIODIC;
-    const PetscReal omega    = periodic ? 2.0 * PETSC_PI / c->wm.period : PetscSqrtReal(par->g / c->depth * PetscTanhReal(1.0));
+    const PetscReal omega =
+        periodic ? 2.0 * PETSC_PI / c->wm.period : PetscSqrtReal(par->g / c->depth * PetscTanhReal(1.0));
     PetscCall(DampingZoneFromOptions(comm, c->tank.length, omega, &scene->damping));
   }
   c->back_cols = (PetscInt)PetscCeilReal(c->wm.back / dx) + par->wall_rows;
@@ -336,20 +382,32 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   if (has_toe) { /* the beach: only its slope faces the fluid */
     const PetscReal L = c->tank.length, Ht = c->tank.height;
     SPHPolygon     *P = &c->solid[c->nsolid];
-    PetscCheck(toe > 0 && toe < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-beach_toe %g must be inside the tank (0, %g) m", (double)toe, (double)L);
-    PetscCheck(cot >= 0.2 && cot <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-beach_cot %g must be in [0.2, 1000]", (double)cot);
+    PetscCheck(toe > 0 && toe < L, comm, PETSC_ERR_ARG_OUTOFRANGE, "-beach_toe %g must be inside the tank (0, %g) m",
+               (double)toe, (double)L);
+    PetscCheck(cot >= 0.2 && cot <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE, "-beach_cot %g must be in [0.2, 1000]",
+               (double)cot);
     {
       const PetscReal ytop = PetscMin((L - toe) / cot, Ht), xtop = toe + ytop * cot;
-      P->n = 0;
-      P->x[P->n] = toe; P->y[P->n] = 0; P->wet[P->n++] = 0;
-      P->x[P->n] = L;   P->y[P->n] = 0; P->wet[P->n++] = 0;
-      if (xtop < L - 1e-12) { P->x[P->n] = L; P->y[P->n] = ytop; P->wet[P->n++] = 0; }
-      P->x[P->n] = xtop; P->y[P->n] = ytop; P->wet[P->n++] = 1; /* edge back to the toe: the slope */
+      P->n           = 0;
+      P->x[P->n]     = toe;
+      P->y[P->n]     = 0;
+      P->wet[P->n++] = 0;
+      P->x[P->n]     = L;
+      P->y[P->n]     = 0;
+      P->wet[P->n++] = 0;
+      if (xtop < L - 1e-12) {
+        P->x[P->n]     = L;
+        P->y[P->n]     = ytop;
+        P->wet[P->n++] = 0;
+      }
+      P->x[P->n]     = xtop;
+      P->y[P->n]     = ytop;
+      P->wet[P->n++] = 1; /* edge back to the toe: the slope */
     }
     c->solid_body[c->nsolid++] = SPH_NO_BODY;
-    scene->has_beach   = PETSC_TRUE;
-    scene->beach_toe   = toe;
-    scene->beach_slope = 1.0 / cot;
+    scene->has_beach           = PETSC_TRUE;
+    scene->beach_toe           = toe;
+    scene->beach_slope         = 1.0 / cot;
   }
   {
     const PetscReal box[4] = {0, c->tank.length, 0, c->tank.height};
@@ -366,8 +424,8 @@ PetscErrorCode SceneCreate_Flume(MPI_Comm comm, const SPHParams *par, Scene *sce
   scene->lay         = FlumeLay;
   scene->body_force  = SceneBodyForceGravity;
   TankSetExtent(&c->tank, par, scene);
-  scene->leaked      = FlumeLeaked; /* after the tank's own test */
-  scene->roof        = c->roof;
+  scene->leaked = FlumeLeaked; /* after the tank's own test */
+  scene->roof   = c->roof;
   scene->lo[0] -= c->back_cols * dx;
   if (c->roof) scene->hi[1] = c->tank.height + (par->wall_rows + 1) * dx + 2.0 * par->h;
   PetscCall(FlumeAddSolids(scene, c, par));

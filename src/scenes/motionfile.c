@@ -46,13 +46,16 @@ PetscErrorCode SceneLoadMotion(MPI_Comm comm, const char *option, const char *pa
         n++;
       }
       fclose(f);
-    } else n = -1;
+    } else
+      n = -1;
   }
   PetscCallMPI(MPI_Bcast(&n, 1, MPIU_INT, 0, comm));
   PetscCallMPI(MPI_Bcast(&bad, 1, MPIU_INT, 0, comm));
   PetscCheck(n >= 0, comm, PETSC_ERR_FILE_OPEN, "%s %s: cannot open the file", option, path);
-  PetscCheck(!bad, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: line %" PetscInt_FMT " is not two numbers (time in s, value)", option, path, bad);
-  PetscCheck(n >= 2, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: %" PetscInt_FMT " samples; at least 2 rows of time (s), value are needed", option, path, n);
+  PetscCheck(!bad, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: line %" PetscInt_FMT " is not two numbers (time in s, value)", option, path, bad);
+  PetscCheck(n >= 2, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "%s %s: %" PetscInt_FMT " samples; at least 2 rows of time (s), value are needed", option, path, n);
   if (rank) buf = malloc(2 * (size_t)n * sizeof(double));
   PetscCheck(buf, PETSC_COMM_SELF, PETSC_ERR_MEM, "Out of memory for %s", path);
   PetscCallMPI(MPI_Bcast(buf, (PetscMPIInt)(2 * n), MPI_DOUBLE, 0, comm));
@@ -69,6 +72,7 @@ PetscErrorCode SceneLoadMotion(MPI_Comm comm, const char *option, const char *pa
   }
   free(buf);
   PetscCheck(err != -2, PETSC_COMM_SELF, PETSC_ERR_MEM, "Out of memory for %s", path);
-  PetscCheck(err == 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the times must increase strictly from row to row", option, path);
+  PetscCheck(err == 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%s %s: the times must increase strictly from row to row",
+             option, path);
   PetscFunctionReturn(0);
 }

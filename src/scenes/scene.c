@@ -14,11 +14,12 @@ static const struct {
   SceneBuilder build;
   const char  *help;
 } scene_table[] = {
-  {"dambreak", SceneCreate_DamBreak, "Martin & Moyce column collapsing along a dry bed"},
-  {"still", SceneCreate_Still, "still water in a tank"},
-  {"flume", SceneCreate_Flume, "the numerical wave tank: wavemaker, beach, obstacles, solitary waves"},
-  {"slosh", SceneCreate_Slosh, "a sloshing tank: free sloshing from a tilted surface, surge and roll by the body force"},
-  {"drop", SceneCreate_Drop, "a block of fluid, from one particle to a column, dropped onto the bed"},
+    {"dambreak", SceneCreate_DamBreak, "Martin & Moyce column collapsing along a dry bed"},
+    {"still", SceneCreate_Still, "still water in a tank"},
+    {"flume", SceneCreate_Flume, "the numerical wave tank: wavemaker, beach, obstacles, solitary waves"},
+    {"slosh", SceneCreate_Slosh,
+     "a sloshing tank: free sloshing from a tilted surface, surge and roll by the body force"},
+    {"drop", SceneCreate_Drop, "a block of fluid, from one particle to a column, dropped onto the bed"},
 };
 static const int nscene = (int)(sizeof(scene_table) / sizeof(scene_table[0]));
 
@@ -29,8 +30,11 @@ static PetscErrorCode SceneNames(PetscBool with_help, char *buf, size_t len)
   buf[0] = 0;
   for (int s = 0; s < nscene; s++) {
     char item[256];
-    if (with_help) PetscCall(PetscSNPrintf(item, sizeof(item), "%s%s (%s)", s ? ", " : "", scene_table[s].name, scene_table[s].help));
-    else PetscCall(PetscSNPrintf(item, sizeof(item), "%s%s", s ? ", " : "", scene_table[s].name));
+    if (with_help)
+      PetscCall(
+          PetscSNPrintf(item, sizeof(item), "%s%s (%s)", s ? ", " : "", scene_table[s].name, scene_table[s].help));
+    else
+      PetscCall(PetscSNPrintf(item, sizeof(item), "%s%s", s ? ", " : "", scene_table[s].name));
     PetscCall(PetscStrlcat(buf, item, len));
   }
   PetscFunctionReturn(0);
@@ -85,7 +89,9 @@ PetscErrorCode SceneDestroy(Scene *scene)
 PetscErrorCode SceneAddSolid(Scene *scene, const SPHPolygon *P, PetscInt body)
 {
   PetscFunctionBeginUser;
-  PetscCheck(body == SPH_NO_BODY || (body >= 0 && body < scene->nbody && scene->body[body].moving), PETSC_COMM_SELF, PETSC_ERR_PLIB, "A solid's outline is carried by body %" PetscInt_FMT ", which is not a moving body", body);
+  PetscCheck(body == SPH_NO_BODY || (body >= 0 && body < scene->nbody && scene->body[body].moving), PETSC_COMM_SELF,
+             PETSC_ERR_PLIB, "A solid's outline is carried by body %" PetscInt_FMT ", which is not a moving body",
+             body);
   if (scene->nsolid == scene->capsolid) {
     SceneSolid *n;
     scene->capsolid = ParticleCapacity(scene->capsolid, scene->nsolid + 1);
@@ -127,7 +133,9 @@ PetscErrorCode SceneOpenCSV(const SPHParams *par, const char *name, const char *
 PetscErrorCode SceneAddBody(MPI_Comm comm, Scene *scene, const char *name, PetscBool moving, PetscInt *body)
 {
   PetscFunctionBeginUser;
-  PetscCheck(scene->nbody < SPH_MAX_BODIES, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene %s has more than %d solids with a measured force (obstacles, end wall, paddle)", scene->name, SPH_MAX_BODIES);
+  PetscCheck(scene->nbody < SPH_MAX_BODIES, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Scene %s has more than %d solids with a measured force (obstacles, end wall, paddle)", scene->name,
+             SPH_MAX_BODIES);
   PetscCall(PetscStrncpy(scene->body[scene->nbody].name, name, sizeof(scene->body[0].name)));
   scene->body[scene->nbody].moving = moving;
   *body                            = scene->nbody++;

@@ -44,19 +44,23 @@ static PetscErrorCode HashAdd(PointHash *H, PetscReal x, PetscReal y)
     PetscCall(PetscArraycpy(nx, H->px, H->n));
     PetscCall(PetscArraycpy(ny, H->py, H->n));
     PetscCall(PetscFree3(H->next, H->px, H->py));
-    H->next = nn; H->px = nx; H->py = ny; H->cap = ncap;
+    H->next = nn;
+    H->px   = nx;
+    H->py   = ny;
+    H->cap  = ncap;
   }
   {
     const PetscInt c = HashCell(H, x, y);
-    H->px[H->n]   = x;
-    H->py[H->n]   = y;
-    H->next[H->n] = H->head[c];
-    H->head[c]    = H->n++;
+    H->px[H->n]      = x;
+    H->py[H->n]      = y;
+    H->next[H->n]    = H->head[c];
+    H->head[c]       = H->n++;
   }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscInt body, PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink)
+PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscInt body,
+                               PetscReal (*surface)(void *, PetscReal), void *ctx, ParticleSink *sink)
 {
   const PetscReal dx = par->dx, orient = sph_polygon_area2(P) > 0 ? 1.0 : -1.0;
   PointHash       H;
@@ -67,8 +71,10 @@ PetscErrorCode SolidLayPolygon(const SPHPolygon *P, const SPHParams *par, PetscI
   {
     PetscReal x1 = -PETSC_MAX_REAL, y1 = -PETSC_MAX_REAL;
     for (int k = 0; k < P->n; k++) {
-      H.x0 = PetscMin(H.x0, P->x[k]); H.y0 = PetscMin(H.y0, P->y[k]);
-      x1   = PetscMax(x1, P->x[k]);   y1   = PetscMax(y1, P->y[k]);
+      H.x0 = PetscMin(H.x0, P->x[k]);
+      H.y0 = PetscMin(H.y0, P->y[k]);
+      x1   = PetscMax(x1, P->x[k]);
+      y1   = PetscMax(y1, P->y[k]);
     }
     H.w  = 0.5 * dx;
     H.nx = (PetscInt)((x1 - H.x0) / H.w) + 1;
@@ -116,7 +122,8 @@ PetscBool SolidsLeaked(const SPHPolygon *P, PetscInt n, PetscReal dx, PetscReal 
   return PETSC_FALSE;
 }
 
-PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], PetscInt *n, SPHPolygon *polys, PetscInt maxn)
+PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], PetscInt *n, SPHPolygon *polys,
+                                         PetscInt maxn)
 {
   PetscReal v[2 * SPH_POLY_MAX];
   PetscInt  nv;
@@ -126,15 +133,19 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], 
   *n = 0;
   PetscOptionsBegin(comm, NULL, "Obstacles (solids of boundary particles; force on each in forces.csv)", "sphwave");
   nv = 2 * SPH_POLY_MAX;
-  SPHOptionsRealList("-obstacle_rect", "Rectangles x0,y0,x1,y1 (m), several in a row: x0,y0,x1,y1,x0,y0,x1,y1", v, &nv, &set);
+  SPHOptionsRealList("-obstacle_rect", "Rectangles x0,y0,x1,y1 (m), several in a row: x0,y0,x1,y1,x0,y0,x1,y1", v, &nv,
+                     &set);
   if (set) {
-    PetscCheck(nv % 4 == 0 && nv > 0, comm, PETSC_ERR_ARG_WRONG, "-obstacle_rect takes groups of 4 numbers x0,y0,x1,y1 (m); got %" PetscInt_FMT, nv);
+    PetscCheck(nv % 4 == 0 && nv > 0, comm, PETSC_ERR_ARG_WRONG,
+               "-obstacle_rect takes groups of 4 numbers x0,y0,x1,y1 (m); got %" PetscInt_FMT, nv);
     for (PetscInt r = 0; r < nv / 4; r++) {
       const PetscReal x0 = PetscMin(v[4 * r], v[4 * r + 2]), x1 = PetscMax(v[4 * r], v[4 * r + 2]);
       const PetscReal y0 = PetscMin(v[4 * r + 1], v[4 * r + 3]), y1 = PetscMax(v[4 * r + 1], v[4 * r + 3]);
-      SPHPolygon     *P  = &polys[*n];
+      SPHPolygon     *P = &polys[*n];
       PetscCheck(*n < maxn, comm, PETSC_ERR_ARG_OUTOFRANGE, "At most %" PetscInt_FMT " obstacles", maxn);
-      PetscCheck(x1 > x0 && y1 > y0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-obstacle_rect %" PetscInt_FMT " has no area (x0 %g, y0 %g, x1 %g, y1 %g)", r + 1, (double)v[4 * r], (double)v[4 * r + 1], (double)v[4 * r + 2], (double)v[4 * r + 3]);
+      PetscCheck(x1 > x0 && y1 > y0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "-obstacle_rect %" PetscInt_FMT " has no area (x0 %g, y0 %g, x1 %g, y1 %g)", r + 1, (double)v[4 * r],
+                 (double)v[4 * r + 1], (double)v[4 * r + 2], (double)v[4 * r + 3]);
       sph_polygon_rect(x0, y0, x1, y1, P);
       (*n)++;
     }
@@ -143,10 +154,12 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], 
     char opt[32];
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-obstacle_poly%d", q));
     nv = 2 * SPH_POLY_MAX;
-    SPHOptionsRealList(opt, "Closed polygon x1,y1,x2,y2,... (m), either orientation, at most 64 vertices", v, &nv, &set);
+    SPHOptionsRealList(opt, "Closed polygon x1,y1,x2,y2,... (m), either orientation, at most 64 vertices", v, &nv,
+                       &set);
     if (!set) continue;
     PetscCheck(*n < maxn, comm, PETSC_ERR_ARG_OUTOFRANGE, "At most %" PetscInt_FMT " obstacles", maxn);
-    PetscCheck(nv % 2 == 0, comm, PETSC_ERR_ARG_WRONG, "%s takes x,y pairs (m); got %" PetscInt_FMT " numbers", opt, nv);
+    PetscCheck(nv % 2 == 0, comm, PETSC_ERR_ARG_WRONG, "%s takes x,y pairs (m); got %" PetscInt_FMT " numbers", opt,
+               nv);
     {
       SPHPolygon *P = &polys[*n];
       P->n          = (int)(nv / 2);
@@ -163,10 +176,20 @@ PetscErrorCode SolidObstaclesFromOptions(MPI_Comm comm, const PetscReal box[4], 
   for (PetscInt o = 0; o < *n; o++)
     for (PetscInt p = o + 1; p < *n; p++) {
       double x, y;
-      PetscCheck(!sph_polygons_overlap(&polys[o], &polys[p], &x, &y), comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacles %" PetscInt_FMT " and %" PetscInt_FMT " (-obstacle_rect, then -obstacle_poly1..8 in order) overlap, at (%g, %g) m: give one solid as one polygon (-obstacle_polyN), or move them apart (touching is fine)", o + 1, p + 1, x, y);
+      PetscCheck(!sph_polygons_overlap(&polys[o], &polys[p], &x, &y), comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "Obstacles %" PetscInt_FMT " and %" PetscInt_FMT
+                 " (-obstacle_rect, then -obstacle_poly1..8 in order) overlap, at (%g, %g) m: give one solid as one "
+                 "polygon (-obstacle_polyN), or move them apart (touching is fine)",
+                 o + 1, p + 1, x, y);
     }
   for (PetscInt o = 0; o < *n; o++)
     for (int k = 0; k < polys[o].n; k++)
-      PetscCheck(polys[o].x[k] >= box[0] && polys[o].x[k] <= box[1] && polys[o].y[k] >= box[2] && polys[o].y[k] <= box[3], comm, PETSC_ERR_ARG_OUTOFRANGE, "Obstacle %" PetscInt_FMT " (-obstacle_rect, then -obstacle_poly1..8 in order) has a corner at (%g, %g) m, outside the tank [%g, %g] x [%g, %g] m", o + 1, (double)polys[o].x[k], (double)polys[o].y[k], (double)box[0], (double)box[1], (double)box[2], (double)box[3]);
+      PetscCheck(polys[o].x[k] >= box[0] && polys[o].x[k] <= box[1] && polys[o].y[k] >= box[2] &&
+                     polys[o].y[k] <= box[3],
+                 comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "Obstacle %" PetscInt_FMT " (-obstacle_rect, then -obstacle_poly1..8 in order) has a corner at (%g, "
+                                           "%g) m, outside the tank [%g, %g] x [%g, %g] m",
+                 o + 1, (double)polys[o].x[k], (double)polys[o].y[k], (double)box[0], (double)box[1], (double)box[2],
+                 (double)box[3]);
   PetscFunctionReturn(0);
 }

@@ -31,10 +31,12 @@ PetscErrorCode SceneCreate_Still(MPI_Comm comm, const SPHParams *par, Scene *sce
   PetscCall(TankGeometryFromOptions(comm, par, &c->tank, 0.8, 0.6));
   c->depth = 0.4;
   PetscOptionsBegin(comm, NULL, "Still water", "sphwave");
-  PetscCall(PetscOptionsReal("-tank_depth", "Still-water depth (m), rounded to a multiple of -sph_dx", "", c->depth, &c->depth, NULL));
+  PetscCall(PetscOptionsReal("-tank_depth", "Still-water depth (m), rounded to a multiple of -sph_dx", "", c->depth,
+                             &c->depth, NULL));
   PetscOptionsEnd();
-  PetscCheck(c->depth > 0 && c->depth <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tank_depth %g must be in (0, -tank_height = %g] m", (double)c->depth, (double)c->tank.height);
-  c->depth = PetscMax(1.0, round(c->depth / par->dx)) * par->dx;
+  PetscCheck(c->depth > 0 && c->depth <= c->tank.height, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-tank_depth %g must be in (0, -tank_height = %g] m", (double)c->depth, (double)c->tank.height);
+  c->depth          = PetscMax(1.0, round(c->depth / par->dx)) * par->dx;
   scene->ctx        = c;
   scene->H          = c->depth;
   scene->lay        = StillLay;
