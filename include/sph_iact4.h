@@ -1,9 +1,9 @@
 /* Seed eq. 4 over the pair list four partners at a time (AVX2): the pairs, the formulas and the masks of
-   sph_iact_rates (without the kernel gradient correction), evaluated in vector lanes. Three of its four divisions
-   become one: 1/r, 1/(r^2 + eta^2) and 1/(rho_i + rho_j) are products of one reciprocal, so the sums agree with the
-   scalar loop to round-off, not bit for bit. Each slot's own sums stay in registers over its partners, whose sums
-   are added lane by lane in list order (a slot's partners are distinct, so lanes never collide).
-   Without AVX2 the scalar loop runs (SPH_HAVE_IACT4 0). */
+   sph_iact_rates (with the kernel gradient correction when kgc is set), evaluated in vector lanes. Three of its four
+   divisions become one: 1/r, 1/(r^2 + eta^2) and 1/(rho_i + rho_j) are products of one reciprocal, so the sums agree
+   with the scalar loop to round-off, not bit for bit. Each slot's own sums stay in registers over its partners, whose
+   sums are added lane by lane in list order (a slot's partners are distinct, so lanes never collide). Without AVX2 the
+   scalar loop runs (SPH_HAVE_IACT4 0). */
 #ifndef SPHWAVE_IACT4_H
 #define SPHWAVE_IACT4_H
 #include <stddef.h>
@@ -34,11 +34,12 @@ static inline __attribute__((always_inline)) double sph4_hsum(__m256d v)
 }
 
 /* The rates of every listed pair closer than sqrt(rc2) into rate[] (zeroed by the caller), as
-   CellListForEachListedPair with sph_iact_rates(visc, diff, kgc = 0), visc its bits (1 artificial, 2 laminar). part[]
-   carries sph_part_derive's values. */
+   CellListForEachListedPair with sph_iact_rates(visc, diff, kgc), visc its bits (1 artificial, 2 laminar). part[]
+   carries sph_part_derive's values; L the correction matrices (Lxx, Lxy, Lyy) per slot, read only with kgc. */
 static inline __attribute__((always_inline)) void sph_rates_listed4(const CellList *cl, const SPHPart *part,
                                                                     SPHRate *rate, const SPHIactConsts *c,
-                                                                    PetscReal rc2, const int visc, const int diff)
+                                                                    const PetscReal *L, PetscReal rc2, const int visc,
+                                                                    const int diff, const int kgc)
 {
   /* two halves of a slot's record: {vx, vy, rho, p} and {m, kind, pr, V} */
   _Static_assert(offsetof(SPHRate, drho) == 0 && offsetof(SPHRate, ax) == 8 && offsetof(SPHRate, ay) == 16 &&
@@ -68,17 +69,19 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
     const __m256d  xi = _mm256_set1_pd(x[i]), yi = _mm256_set1_pd(y[i]), vxi = _mm256_set1_pd(a->vx),
                   vyi  = _mm256_set1_pd(a->vy);
     const __m256d rhoi = _mm256_set1_pd(a->rho), pri = _mm256_set1_pd(a->pr), mi = _mm256_set1_pd(a->m),
-                  Vi    = _mm256_set1_pd(a->V);
-    const __m256d fi    = a->kind == SPH_KIND_FLUID ? _mm256_castsi256_pd(_mm256_set1_epi64x(-1)) : zero;
-    __m256d       sdrho = zero, sax = zero, say = zero, smu = zero;
+                  Vi   = _mm256_set1_pd(a->V);
+    const __m256d fi   = a->kind == SPH_KIND_FLUID ? _mm256_castsi256_pd(_mm256_set1_epi64x(-1)) : zero;
+    const __m256d Lxxi = kgc ? _mm256_set1_pd(L[3 * i]) : zero, Lxyi = kgc ? _mm256_set1_pd(L[3 * i + 1]) : zero,
+                  Lyyi = kgc ? _mm256_set1_pd(L[3 * i + 2]) : zero;
+    __m256d sdrho = zero, sax = zero, say = zero, smu = zero;
 
     for (PetscInt k = k0; k < k1; k += 4) {
-      const PetscInt  m = k1 - k < 4 ? k1 - k : 4;
-      const PetscInt *jj =
-          pj + k; /* spare lanes read the next slot's partners (the list is padded at its end), masked */
-      const __m256d valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(m), lane));
-      const __m256d xj    = _mm256_set_pd(x[jj[3]], x[jj[2]], x[jj[1]], x[jj[0]]),
-                    yj    = _mm256_set_pd(y[jj[3]], y[jj[2]], y[jj[1]], y[jj[0]]);
+      const PetscInt m = k1 - k < 4 ? k1 - k : 4;
+      /* spare lanes read the next slot's partners (the list is padded at its end), masked */
+      const PetscInt *jj    = pj + k;
+      const __m256d   valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(m), lane));
+      const __m256d   xj    = _mm256_set_pd(x[jj[3]], x[jj[2]], x[jj[1]], x[jj[0]]),
+                    yj      = _mm256_set_pd(y[jj[3]], y[jj[2]], y[jj[1]], y[jj[0]]);
       __m256d A[4], B[4];
       sph4_transpose(_mm256_loadu_pd(&part[jj[0]].vx), _mm256_loadu_pd(&part[jj[1]].vx),
                      _mm256_loadu_pd(&part[jj[2]].vx), _mm256_loadu_pd(&part[jj[3]].vx), A);
@@ -124,7 +127,18 @@ static inline __attribute__((always_inline)) void sph_rates_listed4(const CellLi
         di = sph4_fma(_mm256_mul_pd(w, _mm256_sub_pd(_mm256_sub_pd(rhoj, rhoi), dh)), Vj, di);
         dj = sph4_fma(_mm256_mul_pd(w, _mm256_add_pd(_mm256_sub_pd(rhoi, rhoj), dh)), Vi, dj);
       }
-      __m256d PGx = _mm256_mul_pd(P, gx), PGy = _mm256_mul_pd(P, gy);
+      __m256d Gx = gx, Gy = gy; /* the momentum equation's gradient: corrected by (L_i + L_j)/2 */
+      if (kgc) {
+        const __m256d half = _mm256_set1_pd(0.5);
+        const __m256d Lxx  = _mm256_add_pd(Lxxi, _mm256_set_pd(L[3 * jj[3]], L[3 * jj[2]], L[3 * jj[1]], L[3 * jj[0]]));
+        const __m256d Lxy =
+            _mm256_add_pd(Lxyi, _mm256_set_pd(L[3 * jj[3] + 1], L[3 * jj[2] + 1], L[3 * jj[1] + 1], L[3 * jj[0] + 1]));
+        const __m256d Lyy =
+            _mm256_add_pd(Lyyi, _mm256_set_pd(L[3 * jj[3] + 2], L[3 * jj[2] + 2], L[3 * jj[1] + 2], L[3 * jj[0] + 2]));
+        Gx = _mm256_mul_pd(half, sph4_fma(Lxx, gx, _mm256_mul_pd(Lxy, gy)));
+        Gy = _mm256_mul_pd(half, sph4_fma(Lxy, gx, _mm256_mul_pd(Lyy, gy)));
+      }
+      __m256d PGx = _mm256_mul_pd(P, Gx), PGy = _mm256_mul_pd(P, Gy);
       if (visc & 2) { /* the laminar term, 1/(rho_i + rho_j) = R rr e, taken off the pressure's P grad W */
         const __m256d K = _mm256_mul_pd(_mm256_mul_pd(sph4_sel(ff, nu4f, nu4b), _mm256_mul_pd(F, r2)),
                                         _mm256_mul_pd(ie, _mm256_mul_pd(R, _mm256_mul_pd(rr, e))));

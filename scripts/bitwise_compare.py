@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Two builds of sphwave against each other, bit for bit: for a code move that must not change results. Runs four
 cases that between them take every path of the step (the dam break: fixed walls and the vector loop; the piston
-flume: a moving paddle, the kernel gradient correction and the scalar loop; the rolling tank: the turning frame's
+flume: a moving paddle, the kernel gradient correction with the Wendland kernel; the rolling tank: the turning frame's
 body forces; the breaking wave: the damping-free flume with a free surface) at 1 and 3 ranks for --steps steps
 with each binary, and requires the last snapshots' positions, velocities and densities to be identical.
 
-  scripts/bitwise_compare.py BIN_A BIN_B [--steps 300] [--out /tmp/sphwave_bitwise]
+  scripts/bitwise_compare.py BIN_A BIN_B [--steps 300] [--out /tmp/sphwave_bitwise] [--extra "-sph_simd false"]
+      [--cases piston,dambreak]
 """
 import argparse
 import os
@@ -22,6 +23,8 @@ ap.add_argument('bin_a')
 ap.add_argument('bin_b')
 ap.add_argument('--steps', type=int, default=300)
 ap.add_argument('--out', default='/tmp/sphwave_bitwise')
+ap.add_argument('--extra', default='', help='options added to every case (e.g. to hold a loop both builds have)')
+ap.add_argument('--cases', default='', help='comma-separated subset of the cases (default: all)')
 a = ap.parse_args()
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
 CASES = {
@@ -32,6 +35,9 @@ CASES = {
 }
 ok = True
 for name, opts in CASES.items():
+    if a.cases and name not in a.cases.split(','):
+        continue
+    opts = opts + a.extra.split()
     for np_ in (1, 3):
         snaps = []
         for tag, binary in (('a', a.bin_a), ('b', a.bin_b)):

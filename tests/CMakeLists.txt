@@ -241,17 +241,31 @@ add_test(NAME damping_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_damp
 set_tests_properties(damping_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP damp TIMEOUT 600 COST 60)
 set_tests_properties(damping_check PROPERTIES LABELS validation FIXTURES_REQUIRED damp TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
-# Periodic piston waves (k d = 1, H = 10 mm, d/dx = 20, kernel gradient correction, h = 2 dx and free-slip walls as
-# in input/piston.opts): first-harmonic height one wavelength from the paddle within 10 % of Biesel, period within 2 %.
+# Periodic piston waves (k d = 1, H = 10 mm, d/dx = 20) with the wave set of input/piston.opts (Wendland kernel at
+# h = 2 dx, kernel gradient correction, no artificial viscosity but the laminar one at its dx 5 mm value, free-slip
+# walls): first-harmonic height one wavelength from the paddle within 10 % of Biesel, period within 2 %.
 # A one-period ramp and a 1.75 m tank keep it to about 220 s of one 2-rank job.
 add_test(NAME piston_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -scene flume -tank_length 1.75 -tank_height 0.2 -tank_depth 0.1
-         -sph_dx 0.005 -sph_hcoef 2.0 -sph_kgc -sph_alpha 0.01 -sph_delta 0.1 -sph_visc_boundary 0 -wavemaker piston -wavemaker_period 0.7269
+         -sph_dx 0.005 -sph_hcoef 2.0 -sph_kernel wendland -sph_kgc -sph_alpha 0 -sph_nu 4e-5 -sph_delta 0.1
+         -sph_visc_boundary 0 -wavemaker piston -wavemaker_period 0.7269
          -wavemaker_stroke 0.010185 -wavemaker_ramp 0.7269 -sph_tfinal 4.25 -gauge_x 0.3142,0.6283 -measure_interval 0.005
          -output_dir ${RUNDIR}/piston -quiet)
 add_test(NAME piston_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_paddle_waves.py ${RUNDIR}/piston)
 set_tests_properties(piston_np2 PROPERTIES PROCESSORS 2 LABELS "validation;full" FIXTURES_SETUP pist TIMEOUT 1500 COST 300)
 set_tests_properties(piston_check PROPERTIES LABELS "validation;full" FIXTURES_REQUIRED pist TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
+
+# The wave set of input/piston.opts holds still water without artificial viscosity: the shipped file with the paddle
+# off (-wavemaker none), at dx 5 mm in a 1 m flume for 2 s: largest speed under 5 % of sqrt(gH), bed pressure
+# within 3 % of hydrostatic, no leak. Measured 3.7 %; the set it replaced (alpha 0.01, cubic spline) 5.2 %, and the
+# cubic spline at alpha 0 8.4 % (it pairs particles at h = 2 dx), which this check refuses.
+add_test(NAME piston_still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/piston.opts
+         -wavemaker none -sph_dx 0.005 -sph_nu 4e-5 -tank_length 1.0 -tank_damping_length 0 -gauge_x 0.5 -sph_tfinal 2.0
+         -output_interval 1.0 -output_dir ${RUNDIR}/piston_still -quiet)
+add_test(NAME piston_still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_still.py ${RUNDIR}/piston_still --vtol 0.05)
+set_tests_properties(piston_still_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP pstill TIMEOUT 600)
+set_tests_properties(piston_still_check PROPERTIES LABELS validation FIXTURES_REQUIRED pstill TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # ---- stress: the checks every step makes, on cases built to fail, and on a healthy run that loses splash ----
 # The dam break with the seed's scheme at -sph_cfl 1 (accepted, but beyond the scheme's stable range): the density

@@ -10,7 +10,9 @@ agree to --tol m.
                   against the scalar loop (-sph_simd false), for the shipped scheme (viscosity, diffusion with
                   its hydrostatic part, extrapolated walls), the seed's scheme (inviscid, no diffusion, dynamic
                   walls), the plain diffusion (-sph_delta_hydrostatic false, alpha 0) and the laminar viscosity
-                  (-sph_nu 1e-3, alpha 0): every term of the vector loop. A wrong or missed term departs by far more than round-off.
+                  (-sph_nu 1e-3, alpha 0), and the wave set's kernel gradient correction with both viscosities
+                  (-sph_kgc, Wendland, h = 2 dx, -sph_nu 1e-4): every term of the vector loop. A wrong or missed
+                  term departs by far more than round-off.
 
 Usage: PYTHONPATH=scripts tests/check_loops_agree.py BIN OUTDIR [--compare list|simd] [--ranks 1,2]
        [--steps 1500] [--tol 1e-10]"""
@@ -42,9 +44,10 @@ else:
     seed = ['-options_file', os.path.join(root, 'input', 'seed_scheme.opts')]
     plain = ['-sph_delta_hydrostatic', 'false', '-sph_alpha', '0']
     laminar = ['-sph_alpha', '0', '-sph_nu', '1e-3']
+    corrected = ['-sph_kgc', '-sph_kernel', 'wendland', '-sph_hcoef', '2', '-sph_nu', '1e-4']
     cases = [(name, opts, ['-sph_simd', 'false'], ['-sph_simd', 'true'])
              for name, opts in [('shipped scheme', []), ('seed scheme', seed), ('plain diffusion', plain),
-                                ('laminar viscosity', laminar)]]
+                                ('laminar viscosity', laminar), ('kernel gradient correction', corrected)]]
 
 
 def run(tag, np_, opts):

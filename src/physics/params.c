@@ -30,7 +30,7 @@ const SPHParamEntry SPHParamTable[] = {
           "Steps a pair list serves at most before it is listed anew; a checkpoint (and a signal's stop) waits for the "
           "step that lists anew, at most this many steps (1)"),
     ENTRY("-sph_simd", simd, SPH_PARAM_BOOL,
-          "Evaluate the listed pair sums four pairs at a time (AVX2 builds; not with -sph_kgc or -sph_reproducible): "
+          "Evaluate the listed pair sums four pairs at a time (AVX2 builds; not with -sph_reproducible): "
           "the same scheme, its sums apart from the scalar loop's by round-off; false: the scalar loop"),
     ENTRY("-sph_rho0", rho0, SPH_PARAM_REAL, "Reference density rho0 (kg/m^3)"),
     ENTRY("-sph_gamma", gamma, SPH_PARAM_REAL, "Tait exponent gamma (1)"),

@@ -161,23 +161,35 @@ SPH_SUMS(ViscousLaminarMCHK, 3, 2, 1)
 #undef SPH_SUMS
 
 #if SPH_HAVE_IACT4
-#  define SPH_SUMS4(NAME, VISC, DIFF)                                       \
-    static void Sums4##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c) \
-    {                                                                       \
-      sph_rates_listed4(cl, c->part, c->rate, &c->k, rc2, VISC, DIFF);      \
+#  define SPH_SUMS4(NAME, VISC, DIFF, KGC)                                        \
+    static void Sums4##NAME(const CellList *cl, PetscReal rc2, RatesCtx *c)       \
+    {                                                                             \
+      sph_rates_listed4(cl, c->part, c->rate, &c->k, c->L, rc2, VISC, DIFF, KGC); \
     }
-SPH_SUMS4(Inviscid, 0, 0)
-SPH_SUMS4(Viscous, 1, 0)
-SPH_SUMS4(Laminar, 2, 0)
-SPH_SUMS4(ViscousLaminar, 3, 0)
-SPH_SUMS4(InviscidMC, 0, 1)
-SPH_SUMS4(ViscousMC, 1, 1)
-SPH_SUMS4(LaminarMC, 2, 1)
-SPH_SUMS4(ViscousLaminarMC, 3, 1)
-SPH_SUMS4(InviscidMCH, 0, 2)
-SPH_SUMS4(ViscousMCH, 1, 2)
-SPH_SUMS4(LaminarMCH, 2, 2)
-SPH_SUMS4(ViscousLaminarMCH, 3, 2)
+SPH_SUMS4(Inviscid, 0, 0, 0)
+SPH_SUMS4(Viscous, 1, 0, 0)
+SPH_SUMS4(Laminar, 2, 0, 0)
+SPH_SUMS4(ViscousLaminar, 3, 0, 0)
+SPH_SUMS4(InviscidMC, 0, 1, 0)
+SPH_SUMS4(ViscousMC, 1, 1, 0)
+SPH_SUMS4(LaminarMC, 2, 1, 0)
+SPH_SUMS4(ViscousLaminarMC, 3, 1, 0)
+SPH_SUMS4(InviscidMCH, 0, 2, 0)
+SPH_SUMS4(ViscousMCH, 1, 2, 0)
+SPH_SUMS4(LaminarMCH, 2, 2, 0)
+SPH_SUMS4(ViscousLaminarMCH, 3, 2, 0)
+SPH_SUMS4(InviscidK, 0, 0, 1)
+SPH_SUMS4(ViscousK, 1, 0, 1)
+SPH_SUMS4(LaminarK, 2, 0, 1)
+SPH_SUMS4(ViscousLaminarK, 3, 0, 1)
+SPH_SUMS4(InviscidMCK, 0, 1, 1)
+SPH_SUMS4(ViscousMCK, 1, 1, 1)
+SPH_SUMS4(LaminarMCK, 2, 1, 1)
+SPH_SUMS4(ViscousLaminarMCK, 3, 1, 1)
+SPH_SUMS4(InviscidMCHK, 0, 2, 1)
+SPH_SUMS4(ViscousMCHK, 1, 2, 1)
+SPH_SUMS4(LaminarMCHK, 2, 2, 1)
+SPH_SUMS4(ViscousLaminarMCHK, 3, 2, 1)
 #  undef SPH_SUMS4
 #endif
 
@@ -422,7 +434,7 @@ const char *SPHRatesLoop(const SPHParams *par)
 {
   if (par->reproducible) return "ordered";
   if (par->list_skin <= 0) return "cells";
-  return SPH_HAVE_IACT4 && par->simd && !par->kgc ? "vector4" : "listed";
+  return SPH_HAVE_IACT4 && par->simd ? "vector4" : "listed";
 }
 
 PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams *par, const PetscReal f[2])
@@ -463,13 +475,17 @@ PetscErrorCode SPHComputeRates(SPHSlots *S, const CellList *cl, const SPHParams 
   c.L    = S->L;
   SPHIactConstsSet(par, f, &c.k);
 #if SPH_HAVE_IACT4
-  static void (*const sums4[4][3])(const CellList *, PetscReal,
-                                   RatesCtx *) = {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH},
-                                                  {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH},
-                                                  {Sums4Laminar, Sums4LaminarMC, Sums4LaminarMCH},
-                                                  {Sums4ViscousLaminar, Sums4ViscousLaminarMC, Sums4ViscousLaminarMCH}};
-  if (par->simd && cl->listed && !S->ordered && !par->kgc) {
-    sums4[visc][diff](cl, rc2, &c);
+  static void (*const sums4[2][4][3])(const CellList *, PetscReal, RatesCtx *) = {
+      {{Sums4Inviscid, Sums4InviscidMC, Sums4InviscidMCH},
+       {Sums4Viscous, Sums4ViscousMC, Sums4ViscousMCH},
+       {Sums4Laminar, Sums4LaminarMC, Sums4LaminarMCH},
+       {Sums4ViscousLaminar, Sums4ViscousLaminarMC, Sums4ViscousLaminarMCH}},
+      {{Sums4InviscidK, Sums4InviscidMCK, Sums4InviscidMCHK},
+       {Sums4ViscousK, Sums4ViscousMCK, Sums4ViscousMCHK},
+       {Sums4LaminarK, Sums4LaminarMCK, Sums4LaminarMCHK},
+       {Sums4ViscousLaminarK, Sums4ViscousLaminarMCK, Sums4ViscousLaminarMCHK}}};
+  if (par->simd && cl->listed && !S->ordered) {
+    sums4[par->kgc ? 1 : 0][visc][diff](cl, rc2, &c);
     PetscFunctionReturn(0);
   }
 #endif
