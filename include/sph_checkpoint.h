@@ -16,6 +16,7 @@ typedef struct {
   PetscInt       nsnap;                                       /* snapshots written */
   PetscReal      next_snap, next_diag, next_probe, next_ckpt; /* next due times, simulated s */
   PetscReal      runup_max;                                   /* the run-up record's maximum so far, m */
+  PetscReal      film_runup_max;                              /* the waterline run-up's maximum so far, m */
   PetscLogDouble wall;                                        /* wall seconds of the parts of the run before this one */
   PetscInt       restarts;                                    /* times the run was continued from a checkpoint */
   PetscBool      resumed;                                     /* this part continues a checkpoint */

@@ -29,6 +29,7 @@ typedef struct {
   PetscReal B, c0;             /* derived once the scene gives H */
   PetscReal alpha, beta;       /* Monaghan artificial viscosity; both zero: the term is not computed */
   PetscReal nu;                /* kinematic viscosity of the laminar term (Lo & Shao 2002), m^2/s; 0: not computed */
+  PetscReal nu_alpha;          /* > 0: nu = nu_alpha h c0 / 8, set with the depth, so nu follows dx */
   PetscReal visc_boundary;     /* factor on the viscosity of fluid-boundary pairs (1: the seed; 0: free-slip walls) */
   PetscReal delta;             /* density diffusion (Molteni & Colagrossi); 0: off, the seed's scheme */
   PetscBool delta_hydrostatic; /* Fourtakas et al. (2019) hydrostatic correction of the diffusion */
@@ -71,6 +72,13 @@ extern const PetscInt      SPHParamTableSize;
 
 /* Reads every -sph_* / -output_* option (with -help text), checks ranges with messages naming the option. */
 PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par);
-/* Derives B and c0 from the representative depth H of the scene. */
+/* The laminar viscosity equivalent to Monaghan's alpha in the form of its nominal viscosity alpha h c0 / 8
+   (Monaghan 2005): a fixed dimensionless number keeps nu in proportion to the spacing. */
+static inline PetscReal sph_nu_from_alpha(PetscReal nu_alpha, PetscReal h, PetscReal c0)
+{
+  return nu_alpha * h * c0 / 8.0;
+}
+
+/* Derives B and c0 from the representative depth H of the scene, and nu from -sph_nu_alpha when it is set. */
 PetscErrorCode SPHParamsSetDepth(SPHParams *par, PetscReal H);
 #endif

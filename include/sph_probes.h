@@ -1,7 +1,8 @@
 /* What a laboratory would measure, sampled at its own interval (-measure_interval) and written by rank 0 as CSV:
    wave gauges (gauges.csv; and gauges_top.csv, the same gauges by the highest particle, PySPH's convention),
-   pressure probes (probes.csv), forces on the bodies (forces.csv), run-up on the beach
-   (runup.csv) and the wavemaker (paddle.csv). Each file exists only if the scene has something to put in it. */
+   pressure probes (probes.csv), forces on the bodies (forces.csv), run-up on the beach (runup.csv: the highest
+   particle on the slope, and the waterline of the connected film) and the wavemaker (paddle.csv). Each file exists only
+   if the scene has something to put in it. */
 #ifndef SPHWAVE_PROBES_H
 #define SPHWAVE_PROBES_H
 #include "sph_particles.h"
@@ -20,10 +21,15 @@ typedef struct {
   PetscReal   y0, dy;
   PetscReal  *phi, *phig; /* fluid fraction along each gauge's vertical: local and summed */
   PetscReal   runup_max;
-  FILE       *fg, *ft, *fp, *ff, *fr, *fw; /* rank 0 only */
+  /* run-up as the waterline of the connected body (sph_runup.h): film thickness at nst stations ds apart along the
+     slope, local and summed; the film that counts as wet and the band above the slope that is counted */
+  PetscInt  nst;
+  PetscReal ds, film_thick, film_cap, film_runup_max;
+  double   *film, *filmg;
+  FILE     *fg, *ft, *fp, *ff, *fr, *fw; /* rank 0 only */
 } Probes;
 
-/* Reads and checks -measure_interval, -gauge_x, -probe_xy (no files). */
+/* Reads and checks -measure_interval, -gauge_x, -probe_xy, -runup_film (no files). */
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const Scene *scene, Probes *pr);
 /* The above, then opens the CSV files on rank 0; probes.csv first says where each probe sits, from the particles
    as laid (collective). */

@@ -24,6 +24,9 @@ Cases and their error (all in %; "error" is the absolute value, "signed" keeps t
                         run-up (runup.csv) against Synolakis' law R/d = 2.831 sqrt(cot beta) (H/d)^1.25 (see
                         scripts/runup_sweep.py). Resolution d/dx.
   runup_breaking        the same at H/d = 0.3 (breaks: the law holds below H/d = 0.045): R/d reported, no error.
+  runup_breaking_film   the same runs, run-up as the waterline of the connected water body: where the film joined to
+                        the water below first thins below 2 mm (-runup_film, 0.02 d), its surface's height
+                        (runup.csv's film_runup_m; sph_runup.h): a lone particle or a drop ahead does not count.
   sloshing_period       free sloshing of the first mode in a closed tank L = 0.4 m, h = 0.2 m from a tilted surface
                         (a = 0.01 m, as the slosh_free ctest) for 2.3 s: period of a damped sinusoid fitted to the
                         gauge 0.02 m from the left wall against linear theory (scripts/sphout.py). Resolution h/dx.
@@ -75,7 +78,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 G = 9.81
 
 # ---- option sets: every scheme option explicit ----
-BASE = dict(sph_alpha=0.01, sph_beta=0, sph_delta=0.1, sph_delta_hydrostatic='true', sph_kgc='false', sph_hcoef=1.3,
+BASE = dict(sph_kernel='cubic', sph_alpha=0.01, sph_beta=0, sph_nu=0, sph_nu_alpha=0, sph_delta=0.1, sph_delta_hydrostatic='true', sph_kgc='false', sph_hcoef=1.3,
             sph_wall_rows=3, sph_cfl=0.3, sph_visc_boundary=1, sph_boundary_clamp='false', sph_wall='adami', sph_wall_guard='true',
             sph_bcoef=200, sph_max_density_dev=0.2)
 VARIATIONS = {
@@ -91,6 +94,9 @@ VARIATIONS = {
     'cfl0.2': dict(sph_cfl=0.2),
     'cfl0.4': dict(sph_cfl=0.4),
     'freeslip': dict(sph_visc_boundary=0),  # walls without viscosity: what run-up loses to them
+    # the wave set of input/piston.opts: Wendland at h = 2 dx, correction, laminar nu = 0.0023 h c0 / 8, free-slip
+    'wave': dict(sph_kernel='wendland', sph_hcoef=2.0, sph_wall_rows=4, sph_kgc='true', sph_alpha=0,
+                 sph_nu_alpha=0.0023, sph_visc_boundary=0),
 }
 SET_NAMES = list(VARIATIONS)
 
@@ -199,9 +205,11 @@ CASES = {
                   quick_sets=['base'], metrics=['runup_nonbreaking'], full_sets=['base', 'freeslip'],
                   set_levels={'freeslip': (2, 3)}),
     'runup_break': dict(build=lambda dx: runup_args(RU_BR, dx), length=D, res='d/dx', full=[3, 6, 12, 24], quick=None,
-                        quick_sets=[], metrics=['runup_breaking'], var_levels=(0, 1), set_levels={'freeslip': (0, 1, 2, 3)}),
+                        quick_sets=[], metrics=['runup_breaking', 'runup_breaking_film'], var_levels=(0, 1),
+                        set_levels={'freeslip': (0, 1, 2, 3), 'wave': (0, 1, 2, 3)}),
 }
 METRICS = [m for c in CASES.values() for m in c['metrics']]
+REPORT_ONLY = ('runup_breaking', 'runup_breaking_film')  # values without a reference: R/d
 
 
 # ---- analysis: each returns {metric: (value, reference, error_pct or None, signed_pct or None)} ----
@@ -303,25 +311,40 @@ def an_slosh(outdir, s):
 
 
 def an_runup(geo, metric, report_only):
-    def an(outdir, s):
+    def one(outdir, s, ru, col):
         # the highest run-up once the crest has reached the toe; if it never exceeds what runup.csv reads for the still
         # water at t = 0 (the top fluid particle at the shoreline, a quarter spacing above it at d/dx = 3 and 6) the run
         # cannot resolve it; a maximum at the end means run longer
         d = s['parameters']['H']
-        ru = sphout.read_csv(os.path.join(outdir, 'runup.csv'))
         t = ru['t_s']
         late = t >= (geo['toe'] - geo['x0']) / math.sqrt(G * d * (1 + geo['hd']))
-        R = np.nanmax(ru['runup_m'][late]) / d
-        if R * d <= ru['runup_m'][0] + 0.02 * s['parameters']['dx']:
+        R = np.nanmax(ru[col][late]) / d
+        if R * d <= ru[col][0] + 0.02 * s['parameters']['dx']:
             ke = sphout.read_csv(os.path.join(outdir, 'diagnostics.csv'))['kinetic_J_per_m']
             raise ValueError(f'unresolved: the run-up never rises above the still-water reading at t = 0 '
-                             f'({ru["runup_m"][0] / s["parameters"]["dx"]:.2f} dx; the law\'s R is {geo["law"] * d / s["parameters"]["dx"]:.2f} dx); '
+                             f'({ru[col][0] / s["parameters"]["dx"]:.2f} dx; the law\'s R is {geo["law"] * d / s["parameters"]["dx"]:.2f} dx); '
                              f'kinetic energy at the end {100 * ke[-1] / ke[0]:.1f} % of the initial wave\'s')
-        if t[late][int(np.nanargmax(ru['runup_m'][late]))] > t[0] + 0.97 * (t[-1] - t[0]):
+        if t[late][int(np.nanargmax(ru[col][late]))] > t[0] + 0.97 * (t[-1] - t[0]):
             raise ValueError('the run-up is still rising at the end of the run')
         if report_only:
-            return {metric: (R, geo['law'], None, None)}
-        return {metric: (R, geo['law']) + pct(R, geo['law'])}
+            return (R, geo['law'], None, None)
+        return (R, geo['law']) + pct(R, geo['law'])
+
+    def an(outdir, s):
+        # each measure on its own: the highest particle (runup_m), and, in runs that have it, the waterline of the
+        # connected body (film_runup_m); a measure without a result is its reason, the other still counts
+        ru = sphout.read_csv(os.path.join(outdir, 'runup.csv'))
+        out = {}
+        for col, m in (('runup_m', metric), ('film_runup_m', metric + '_film')):
+            if col not in ru:
+                continue
+            try:
+                out[m] = one(outdir, s, ru, col)
+            except ValueError as e:
+                out[m] = str(e)
+        if not any(isinstance(v, tuple) for v in out.values()):
+            raise ValueError(out.get(metric, 'no run-up record'))
+        return out
     return an
 
 
@@ -485,6 +508,9 @@ def collect(a, r):
     rows = []
     for m in c['metrics']:
         v = res.get(m)
+        mstatus = status
+        if isinstance(v, str):  # this measure has no result, the run's others do
+            mstatus, v = f'no result: {v}', None
         rows.append(dict(case=m, option_set=r['set'], resolution_name=c['res'], resolution=r['res'],
                          dx_m=c['length'] / r['res'], fluid_particles=s.get('fluid_particles', ''),
                          boundary_particles=s.get('boundary_particles', ''), steps=s.get('steps', ''),
@@ -497,7 +523,7 @@ def collect(a, r):
                          value=float(v[0]) if v else '', reference=float(v[1]) if v else '',
                          error_pct=float(v[2]) if v and v[2] is not None else '',
                          signed_pct=float(v[3]) if v and v[3] is not None else '',
-                         status=(status if v is None or v[2] is not None else 'ok (report only)').replace(',', ';').replace('\n', ' ')[:300],
+                         status=(mstatus if v is None or v[2] is not None else 'ok (report only)').replace(',', ';').replace('\n', ' ')[:300],
                          run=os.path.basename(outdir)))
     return rows
 
@@ -605,7 +631,7 @@ for m in METRICS:
             print(f'  {m:24s} {sname:9s} np {np_}: errors {errs} %; orders {"; ".join(parts)}{flag}')
 print('\ncheapest run (solver wall time) reaching the error, over the option sets tried:')
 for m in METRICS:
-    if m == 'runup_breaking':
+    if m in REPORT_ONLY:
         print(f'  {m:24s} report only (R/d, no reference for a breaking wave)')
         continue
     for lim in (5, 10):
@@ -690,7 +716,7 @@ try:
         nr = max(1, math.ceil(n / nc))
         fig, axs = plt.subplots(nr, nc, figsize=(4.6 * nc, 3.6 * nr), squeeze=False)
         for ax, m in zip(axs.flat, panels):
-            key = 'value' if m == 'runup_breaking' else 'error_pct'
+            key = 'value' if m in REPORT_ONLY else 'error_pct'
             for sname in SET_NAMES:
                 for np_, ls in ((2, '-'), (1, ':')):
                     sel = sorted([x for x in rows if x['case'] == m and x['option_set'] == sname and x['ranks'] == np_

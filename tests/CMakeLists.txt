@@ -242,12 +242,12 @@ set_tests_properties(damping_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTU
 set_tests_properties(damping_check PROPERTIES LABELS validation FIXTURES_REQUIRED damp TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Periodic piston waves (k d = 1, H = 10 mm, d/dx = 20) with the wave set of input/piston.opts (Wendland kernel at
-# h = 2 dx, kernel gradient correction, no artificial viscosity but the laminar one at its dx 5 mm value, free-slip
+# h = 2 dx, kernel gradient correction, no artificial viscosity but the laminar one of the file's rule, free-slip
 # walls): first-harmonic height one wavelength from the paddle within 10 % of Biesel, period within 2 %.
 # A one-period ramp and a 1.75 m tank keep it to about 220 s of one 2-rank job.
 add_test(NAME piston_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -scene flume -tank_length 1.75 -tank_height 0.2 -tank_depth 0.1
-         -sph_dx 0.005 -sph_hcoef 2.0 -sph_kernel wendland -sph_kgc -sph_alpha 0 -sph_nu 4e-5 -sph_delta 0.1
+         -sph_dx 0.005 -sph_hcoef 2.0 -sph_kernel wendland -sph_kgc -sph_alpha 0 -sph_nu_alpha 0.0023 -sph_delta 0.1
          -sph_visc_boundary 0 -wavemaker piston -wavemaker_period 0.7269
          -wavemaker_stroke 0.010185 -wavemaker_ramp 0.7269 -sph_tfinal 4.25 -gauge_x 0.3142,0.6283 -measure_interval 0.005
          -output_dir ${RUNDIR}/piston -quiet)
@@ -261,7 +261,7 @@ set_tests_properties(piston_check PROPERTIES LABELS "validation;full" FIXTURES_R
 # cubic spline at alpha 0 8.4 % (it pairs particles at h = 2 dx), which this check refuses.
 add_test(NAME piston_still_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
          ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${PROJECT_SOURCE_DIR}/input/piston.opts
-         -wavemaker none -sph_dx 0.005 -sph_nu 4e-5 -tank_length 1.0 -tank_damping_length 0 -gauge_x 0.5 -sph_tfinal 2.0
+         -wavemaker none -sph_dx 0.005 -tank_length 1.0 -tank_damping_length 0 -gauge_x 0.5 -sph_tfinal 2.0
          -output_interval 1.0 -output_dir ${RUNDIR}/piston_still -quiet)
 add_test(NAME piston_still_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_still.py ${RUNDIR}/piston_still --vtol 0.05)
 set_tests_properties(piston_still_np2 PROPERTIES PROCESSORS 2 LABELS validation FIXTURES_SETUP pstill TIMEOUT 600)
@@ -345,7 +345,8 @@ set_tests_properties(wedge_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick"
 set_tests_properties(wedge_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED wedge TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
 # Forced surge in the tank's frame (body force) and in the laboratory (moving walls, plain gravity): the wall gauge
-# must agree within 2 % rms of its largest elevation (measured 1.3 %; 6.2 % with the seed's dynamic walls in both),
+# must agree within 2 % of its largest elevation (measured 1.2 % at most, 0.3 % rms, with the wave set of the surge
+# file; 1.3 % with the set before; 6.2 % with the seed's dynamic walls in both),
 # and follow the first crests and trough Faltinsen et al. (2000) measured within 50 % (coarse: 0.04 m spacing, 3 s;
 # the default walls, whose pressure takes the moving walls' acceleration).
 foreach(frame full lab)
@@ -358,6 +359,18 @@ endforeach()
 add_test(NAME slosh_frames_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_frames.py ${RUNDIR}/slosh_frame_full ${RUNDIR}/slosh_frame_lab --tol 0.02
          --reference ${CMAKE_SOURCE_DIR}/tests/data/faltinsen_2000_sloshing_eta.csv --ref-tol 0.5)
 set_tests_properties(slosh_frames_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_frames TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
+
+# Small-amplitude forced surge (A 8 mm, a quarter of Faltinsen's) with the shipped surge file at h/dx 20 against the
+# exact linear solution in the tank's frame (scripts/slosh_linear.py): wave heights within 10 % on average, the
+# record's rms error within 20 % of the solution's. Measured 6.4 % and 12.0 % (18 s at 2 ranks, AMD EPYC); at h/dx 40
+# 1.7 % and 10.1 %, the rest of the rms being the second-order rise of crests and flattening of troughs.
+add_test(NAME slosh_linear_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -options_file ${CMAKE_SOURCE_DIR}/input/slosh_surge.opts
+         -sph_dx 0.03 -slosh_amplitude 0.008 -output_interval 0 -output_dir ${RUNDIR}/slosh_linear -quiet)
+add_test(NAME slosh_linear_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_slosh_linear.py ${RUNDIR}/slosh_linear
+         --height-tol 0.1 --rms-tol 0.2)
+set_tests_properties(slosh_linear_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP slosh_linear TIMEOUT 300)
+set_tests_properties(slosh_linear_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_linear TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
 
 # The breaker of input/breaking.opts plunges (the seed's Fig. 2): a jet at least half the wave height across over
 # air, several spacings thick, whose tip lands on the water ahead (the shipped resolution, d/dx 25, in a tank cut

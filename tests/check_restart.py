@@ -9,7 +9,7 @@ paddle CSVs and snapshots all written):
       run never stopped;
   (f) that checkpoint continued into a new directory (a branch): the same final particles, and there every CSV
       holds its header and the uninterrupted run's rows after the checkpoint, the XDMF the snapshots after it;
-  (g) the checkpoint a finished run leaves at its end time, carried on with a later -sph_tfinal: within 1e-4
+  (g) the checkpoint a finished run leaves at its end time, carried on with a later -sph_tfinal: within 3e-4
       (relative) of the run made that long at once, with as many rows in every CSV and as many snapshots;
   (d) a run sent SIGTERM (to one rank, as a batch system does) and one sent SIGUSR1 (to mpirun, which forwards it)
       while stepping: exit status 0, the message naming the checkpoint, and the restart ends as (a).
@@ -174,12 +174,13 @@ else:
     run(2, longer, '-restart', os.path.join(longer, 'checkpoint.h5'), '-sph_tfinal', '0.4')
     run(2, at_once, '-sph_tfinal', '0.4')
     # not to round-off: the finished run's last step was cut to land on 0.3 s, so the two step different times
-    # from there; the difference is the time-stepping error (measured 7e-6 of the largest density)
+    # from there; the difference is the time-stepping error: positions within 4e-10 of the largest, densities within
+    # 1.2e-4 at one particle (median 2e-7) with the piston file's nu at this dx (6.7e-5 with nu 2e-5 in its place)
     a, b = final(at_once), final(longer)
     same = np.array_equal(a['GlobalID'], b['GlobalID'])
     d = max(float(np.abs(a[k] - b[k]).max() / np.abs(a[k]).max()) for k in ('Coordinates', 'Density')) if same else 1.0
     print(f'the finished run carried on to 0.4 s: final positions and densities within {d:.3g} (relative) of the run made that long at once')
-    if not same or d > 1e-4:
+    if not same or d > 3e-4:
         fails.append(f'the finished run carried on to 0.4 s: final particles {d:.3g} (relative) from the run made that long at once')
     for path in sorted(glob.glob(os.path.join(at_once, '*.csv'))) + [os.path.join(at_once, 'sphwave.xmf')]:
         other = os.path.join(longer, os.path.basename(path))

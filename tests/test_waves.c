@@ -10,6 +10,7 @@
 #include "sph_geometry.h"
 #include "sph_diffusion.h"
 #include "sph_kernel.h"
+#include "sph_runup.h"
 
 #ifndef SPH_TEST_DATA
 #  error "SPH_TEST_DATA (the tests/data folder) must be defined by the build"
@@ -631,6 +632,71 @@ START_TEST(diffusion_uniform_and_hydrostatic)
 }
 END_TEST
 
+/* The along-slope spline is a partition of unity at any offset: a layer one spacing thick reads one spacing. */
+START_TEST(runup_w1_partition)
+{
+  const double hs = 0.004;
+  for (int m = 0; m < 10; m++) {
+    const double off = 0.1 * m * hs;
+    double       sum = 0;
+    for (int k = -5; k <= 5; k++) sum += sph_runup_w1(k * hs + off, hs) * hs;
+    ck_assert_msg(fabs(sum - 1) < 1e-12, "offset %g: sum %g", off, sum);
+  }
+  ck_assert(sph_runup_w1(2.0 * hs, hs) == 0.0 && sph_runup_w1(-2.5 * hs, hs) == 0.0);
+}
+END_TEST
+
+/* Still water on a 1:10 slope laid on a lattice: the film thins below 2 mm where the vertical depth is 2 mm over
+   cos(beta), so the waterline's surface (slope height + the film vertically) reads the still level within a spacing;
+   a drop beyond a dry gap, and a jet above the film, leave the waterline where it is. */
+START_TEST(runup_waterline_still_wedge)
+{
+  const double dx = 0.002, S = 0.1, d = 0.1, toe = 1.0, thick = 0.002, c = sqrt(1 + S * S), ds = 0.5 * dx;
+  const int    nst  = (int)(2.0 * c / ds) + 1;
+  double      *film = calloc((size_t)nst, sizeof(double));
+  double       s, n, sw[3];
+  for (int pass = 0; pass < 3; pass++) {
+    for (int k = 0; k < nst; k++) film[k] = 0;
+    for (double x = toe - 0.05 + 0.5 * dx; x < toe + 2.0; x += dx)
+      for (double y = 0.5 * dx; y < d; y += dx) {
+        if (y < S * (x - toe)) continue; /* inside the beach */
+        sph_runup_coords(x, y, toe, 0.0, S, &s, &n);
+        sph_runup_add(film, nst, ds, dx, thick + dx, s, n, dx * dx);
+      }
+    if (pass == 1) { /* a drop of four particles 5 cm up the slope from the shoreline, on the slope */
+      for (int q = 0; q < 4; q++) {
+        const double x = toe + d / S + 0.5 + q * dx;
+        sph_runup_coords(x, S * (x - toe) + 0.5 * dx, toe, 0.0, S, &s, &n);
+        sph_runup_add(film, nst, ds, dx, thick + dx, s, n, dx * dx);
+      }
+    }
+    if (pass == 2) { /* a jet 5 cm above the dry slope just beyond the shoreline */
+      for (int q = 0; q < 40; q++) {
+        const double x = toe + d / S + q * dx;
+        sph_runup_coords(x, d + 0.05, toe, 0.0, S, &s, &n);
+        sph_runup_add(film, nst, ds, dx, thick + dx, s, n, dx * dx);
+      }
+    }
+    sw[pass] = sph_runup_waterline(film, nst, ds, thick);
+    ck_assert(sw[pass] > 0);
+    const double R = sw[pass] * S / c + thick * c - d;
+    ck_assert_msg(fabs(R) < dx, "pass %d: waterline's surface %g m from the still level", pass, R);
+  }
+  ck_assert_msg(fabs(sw[1] - sw[0]) < 1e-12 && fabs(sw[2] - sw[0]) < 1e-12, "waterline moved: %g %g %g", sw[0], sw[1],
+                sw[2]);
+  /* a film 3 spacings thick running 20 cm further up: the waterline follows it */
+  for (double x = toe + d / S - 0.05; x < toe + d / S + 0.2; x += dx)
+    for (int l = 0; l < 3; l++) {
+      sph_runup_coords(x, S * (x - toe) + (l + 0.5) * dx * c, toe, 0.0, S, &s, &n);
+      sph_runup_add(film, nst, ds, dx, thick + dx, s, n, dx * dx);
+    }
+  const double up = sph_runup_waterline(film, nst, ds, thick) / c;
+  ck_assert_msg(up > d / S + 0.19 && up < d / S + 0.21, "film's end %g m along x from the toe", up);
+  ck_assert(sph_runup_waterline(film, 0, ds, thick) < 0);
+  free(film);
+}
+END_TEST
+
 int main(void)
 {
   Suite   *s  = suite_create("waves");
@@ -659,6 +725,8 @@ int main(void)
   tcase_add_test(tc, diffusion_smooths_bump);
   tcase_add_test(tc, diffusion_uniform_and_hydrostatic);
   tcase_add_test(tc, diffusion_hydrostatic_slope);
+  tcase_add_test(tc, runup_w1_partition);
+  tcase_add_test(tc, runup_waterline_still_wedge);
   suite_add_tcase(s, tc);
   sr = srunner_create(s);
   srunner_run_all(sr, CK_NORMAL);

@@ -102,9 +102,10 @@ static PetscErrorCode Checkpoint(Sim *sim, Output *out, Probes *pr, PetscLogDoub
 
   PetscFunctionBeginUser;
   PetscCall(PetscTime(&a));
-  sim->run.nsnap      = out->nsnap;
-  sim->run.next_probe = pr->next;
-  sim->run.runup_max  = pr->runup_max;
+  sim->run.nsnap          = out->nsnap;
+  sim->run.next_probe     = pr->next;
+  sim->run.runup_max      = pr->runup_max;
+  sim->run.film_runup_max = pr->film_runup_max;
   sim->run.wall += a - t0; /* the wall time up to here, as the restart will count it */
   while (sim->ckpt.interval > 0 && Due(sim->t, sim->run.next_ckpt)) sim->run.next_ckpt += sim->ckpt.interval;
   PetscCall(SnapshotWriterGetGrids(out->snap, &grids));
@@ -139,8 +140,9 @@ PetscErrorCode SimRun(Sim *sim)
   }
   if (sim->run.resumed) {
     PetscCall(OutputResume(&out, par, sim->run.nsnap, sim->run.grids));
-    pr.next      = sim->run.next_probe;
-    pr.runup_max = sim->run.runup_max;
+    pr.next           = sim->run.next_probe;
+    pr.runup_max      = sim->run.runup_max;
+    pr.film_runup_max = sim->run.film_runup_max;
   }
   PetscCall(InputCheckUnusedOptions(sim->comm)); /* every option has been read by now */
   PetscCall(PetscPrintf(sim->comm,

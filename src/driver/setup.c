@@ -185,8 +185,9 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim **simp)
              "Scene %s laid no fluid particles: check -sph_dx %g against the scene's sizes", sim->scene.name,
              (double)sim->par.dx);
   PetscCall(CheckpointOptionsRead(comm, &sim->par, &sim->ckpt));
-  sim->run.next_ckpt = sim->ckpt.interval;
-  sim->run.runup_max = -PETSC_MAX_REAL;
+  sim->run.next_ckpt      = sim->ckpt.interval;
+  sim->run.runup_max      = -PETSC_MAX_REAL;
+  sim->run.film_runup_max = -PETSC_MAX_REAL;
   if (sim->ckpt.restart[0])
     PetscCall(SimRestart(sim, sim->ckpt.restart)); /* the scene as laid is replaced */
   else

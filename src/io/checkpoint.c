@@ -276,6 +276,7 @@ PetscErrorCode CheckpointWrite(MPI_Comm comm, DM sw, const CheckpointState *st, 
     PetscCall(AttrReal(f, "next_probe", rc->next_probe));
     PetscCall(AttrReal(f, "next_checkpoint", rc->next_ckpt));
     PetscCall(AttrReal(f, "runup_max", rc->runup_max));
+    PetscCall(AttrReal(f, "film_runup_max", rc->film_runup_max));
     PetscCall(AttrReal(f, "wall_seconds", rc->wall));
     PetscCall(AttrInt(f, "restarts", rc->restarts));
     PetscCall(AttrInt(f, "csv_count", st->ncsv));
@@ -412,6 +413,7 @@ PetscErrorCode CheckpointRead(MPI_Comm comm, const char *file, const CheckpointS
   PetscCall(AttrRead(comm, file, f, "next_probe", H5T_NATIVE_DOUBLE, 1, &rc->next_probe));
   PetscCall(AttrRead(comm, file, f, "next_checkpoint", H5T_NATIVE_DOUBLE, 1, &rc->next_ckpt));
   PetscCall(AttrRead(comm, file, f, "runup_max", H5T_NATIVE_DOUBLE, 1, &rc->runup_max));
+  PetscCall(AttrRead(comm, file, f, "film_runup_max", H5T_NATIVE_DOUBLE, 1, &rc->film_runup_max));
   PetscCall(AttrRead(comm, file, f, "wall_seconds", H5T_NATIVE_DOUBLE, 1, &rc->wall));
   PetscCall(AttrRead(comm, file, f, "restarts", H5T_NATIVE_INT64, 1, &restarts));
   rc->nsnap    = (PetscInt)nsnap;

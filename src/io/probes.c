@@ -4,6 +4,7 @@
 #include "sph_kernel.h"
 #include "sph_eos.h"
 #include "sph_csv.h"
+#include "sph_runup.h"
 
 PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const Scene *sc, Probes *pr)
 {
@@ -13,10 +14,12 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   PetscCall(PetscMemzero(pr, sizeof(*pr)));
   pr->comm = comm;
   PetscCallMPI(MPI_Comm_rank(comm, &pr->rank));
-  pr->interval  = par->diag_interval;
-  pr->runup_max = -PETSC_MAX_REAL;
-  pr->ngauge    = SPH_MAX_GAUGES;
-  pr->nprobe    = 2 * SPH_MAX_GAUGES;
+  pr->interval       = par->diag_interval;
+  pr->runup_max      = -PETSC_MAX_REAL;
+  pr->film_runup_max = -PETSC_MAX_REAL;
+  pr->film_thick     = 0.02 * sc->H;
+  pr->ngauge         = SPH_MAX_GAUGES;
+  pr->nprobe         = 2 * SPH_MAX_GAUGES;
   PetscOptionsBegin(pr->comm, NULL, "Measurements (CSV in -output_dir)", "sphwave");
   PetscCall(PetscOptionsReal("-measure_interval",
                              "Simulated time between samples of gauges, probes, forces, run-up and paddle (s); "
@@ -32,6 +35,13 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
       "force, so a probe on a wall, the bed or a body (corners too) reads what the surface feels",
       pr->pxy, &pr->nprobe, &set);
   if (!set) pr->nprobe = 0;
+  if (sc->has_beach)
+    PetscCall(PetscOptionsReal("-runup_film",
+                               "Run-up's waterline: the thinnest film (m, normal to the slope) that counts as wet; the "
+                               "run-up is where the film connected to the water below first thins below it (default "
+                               "0.02 of the still depth: 2 mm in 0.1 m, what a run-up wire a couple of millimetres "
+                               "above the slope sees)",
+                               "", pr->film_thick, &pr->film_thick, NULL));
   PetscOptionsEnd();
   PetscCheck(pr->interval > 0, pr->comm, PETSC_ERR_ARG_OUTOFRANGE, "-measure_interval %g must be > 0 s",
              (double)pr->interval);
@@ -48,6 +58,14 @@ PetscErrorCode ProbesSetFromOptions(MPI_Comm comm, const SPHParams *par, const S
   for (PetscInt g = 0; g < pr->ngauge; g++)
     PetscCheck(pr->gx[g] > sc->lo[0] && pr->gx[g] < sc->hi[0], pr->comm, PETSC_ERR_ARG_OUTOFRANGE,
                "-gauge_x %g is outside the domain (%g, %g) m", (double)pr->gx[g], (double)sc->lo[0], (double)sc->hi[0]);
+  if (sc->has_beach) {
+    PetscCheck(pr->film_thick > 0 && pr->film_thick <= sc->H, pr->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-runup_film %g must be in (0, %g] m (the still depth)", (double)pr->film_thick, (double)sc->H);
+    pr->ds       = 0.5 * par->dx;
+    pr->film_cap = pr->film_thick + par->dx; /* the centres of a film's particles lie below its thickness */
+    pr->nst = (PetscInt)((sc->hi[0] - sc->beach_toe) * PetscSqrtReal(1.0 + PetscSqr(sc->beach_slope)) / pr->ds) + 1;
+    PetscCall(PetscMalloc2(pr->nst, &pr->film, pr->nst, &pr->filmg));
+  }
   if (pr->ngauge) {
     pr->dy = 0.25 * par->dx;
     pr->y0 = sc->lo[1];
@@ -141,7 +159,14 @@ PetscErrorCode ProbesCreate(MPI_Comm comm, const SPHParams *par, const Scene *sc
     }
   }
   if (sc->has_beach) {
-    PetscCall(CSVOpen(par->output_dir, "runup.csv", "t_s,runup_m,x_m,max_runup_m", &pr->fr, NULL));
+    char head[512];
+    PetscCall(PetscSNPrintf(head, sizeof(head),
+                            "# runup_m: the top of the highest fluid particle within two spacings of the slope; "
+                            "film_runup_m: the surface where the film connected to the water below first thins "
+                            "below %g m (-runup_film); both above still water\n"
+                            "t_s,runup_m,x_m,max_runup_m,film_runup_m,film_x_m,max_film_runup_m",
+                            (double)pr->film_thick));
+    PetscCall(CSVOpen(par->output_dir, "runup.csv", head, &pr->fr, NULL));
   }
   if (sc->paddle) {
     PetscCall(CSVOpen(par->output_dir, "paddle.csv", "t_s,X_m,V_m_s,Fx_N_per_m,Fy_N_per_m", &pr->fw, NULL));
@@ -159,6 +184,7 @@ PetscErrorCode ProbesDestroy(Probes *pr)
   PetscCall(CSVClose(&pr->fr));
   PetscCall(CSVClose(&pr->fw));
   PetscCall(PetscFree2(pr->phi, pr->phig));
+  PetscCall(PetscFree2(pr->film, pr->filmg));
   PetscFunctionReturn(0);
 }
 
@@ -188,6 +214,7 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
   if (sc->carry) sc->carry(sc, t, sh);
   PetscCall(PetscArrayzero(pl, 2 * SPH_MAX_GAUGES));
   if (pr->ngauge) PetscCall(PetscArrayzero(pr->phi, pr->ngauge * pr->ny));
+  if (pr->nst) PetscCall(PetscArrayzero(pr->film, pr->nst));
   for (PetscInt g = 0; g < pr->ngauge; g++) top[g] = -PETSC_MAX_REAL;
   for (PetscInt p = 0; p < P.n; p++) {
     if (P.kind[p] != SPH_KIND_FLUID) continue;
@@ -216,6 +243,11 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
         pl[2 * q + 1] += w;
       }
     }
+    if (pr->nst && x >= sc->beach_toe - 2.0 * par->dx) {
+      double s, n;
+      sph_runup_coords(x, y, sc->beach_toe, 0.0, sc->beach_slope, &s, &n);
+      sph_runup_add(pr->film, (int)pr->nst, pr->ds, par->dx, pr->film_cap, s, n, V);
+    }
     if (sc->has_beach && x >= sc->beach_toe) { /* wet layer: within two spacings of the slope */
       const PetscReal s = sc->beach_slope, dn = (y - (x - sc->beach_toe) * s) / PetscSqrtReal(1.0 + s * s);
       if (dn <= 2.0 * par->dx && y > rl[0]) {
@@ -235,6 +267,7 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
     rl[1] = rl[0] == rg[0] ? rl[1] : -PETSC_MAX_REAL;
     PetscCallMPI(MPI_Allreduce(&rl[1], &rg[1], 1, MPIU_REAL, MPI_MAX, pr->comm));
   }
+  if (pr->nst) PetscCallMPI(MPI_Reduce(pr->film, pr->filmg, (PetscMPIInt)pr->nst, MPI_DOUBLE, MPI_SUM, 0, pr->comm));
   if (pr->rank) PetscFunctionReturn(0);
   if (pr->fg) {
     fprintf(pr->fg, "%.8e", (double)t);
@@ -268,8 +301,15 @@ PetscErrorCode ProbesSample(Probes *pr, const ParticleView *view, const SPHParam
   if (pr->fr) {
     /* the top of the highest particle (centre + dx/2), so that still water reads 0 */
     const PetscReal R = rg[0] > -PETSC_MAX_REAL ? rg[0] + 0.5 * par->dx - sc->still_level : NAN;
+    /* the waterline's surface: the slope's height there plus the film's thickness, vertically */
+    const double c  = PetscSqrtReal(1.0 + PetscSqr(sc->beach_slope)),
+                 sw = sph_runup_waterline(pr->filmg, (int)pr->nst, pr->ds, pr->film_thick),
+                 Rf = sw >= 0 ? sw * sc->beach_slope / c + pr->film_thick * c - sc->still_level : NAN,
+                 xf = sw >= 0 ? sc->beach_toe + sw / c : NAN;
     if (R > pr->runup_max) pr->runup_max = R;
-    fprintf(pr->fr, "%.8e,%.10e,%.10e,%.10e\n", (double)t, (double)R, (double)rg[1], (double)pr->runup_max);
+    if (Rf > pr->film_runup_max) pr->film_runup_max = Rf;
+    fprintf(pr->fr, "%.8e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n", (double)t, (double)R, (double)rg[1],
+            (double)pr->runup_max, Rf, xf, (double)pr->film_runup_max);
     fflush(pr->fr);
   }
   if (pr->fw) {

@@ -45,6 +45,9 @@ const SPHParamEntry SPHParamTable[] = {
           "Laminar viscosity: the kinematic viscosity (m^2/s, water 1e-6) of the term sum_j m_j 4 nu r_ij.grad W_ij "
           "v_ij / ((rho_i + rho_j)(r_ij^2 + eta^2)) of Lo & Shao (2002), beside or instead of alpha; 0 skips the term "
           "(the seed's scheme)"),
+    ENTRY("-sph_nu_alpha", nu_alpha, SPH_PARAM_REAL,
+          "Laminar viscosity in the form of alpha (1): nu = nu_alpha h c0 / 8, so nu follows the spacing when -sph_dx "
+          "changes (the wave files' 0.0023: 2e-5 m^2/s at dx 2.5 mm in 0.1 m of water); 0: -sph_nu is used as given"),
     ENTRY("-sph_visc_boundary", visc_boundary, SPH_PARAM_REAL,
           "Factor in [0, 1] on the artificial and laminar viscosity between fluid and boundary particles "
           "(DualSPHysics' ViscoBoundFactor): 1 is the seed's scheme, 0 free-slip walls (no wall boundary layer)"),
@@ -126,6 +129,7 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
   par->alpha             = 0.1;
   par->beta              = 0.0;
   par->nu                = 0.0;
+  par->nu_alpha          = 0.0;
   par->visc_boundary     = 1.0;
   par->delta             = 0.0;
   par->delta_hydrostatic = PETSC_TRUE;
@@ -209,6 +213,11 @@ PetscErrorCode SPHParamsFromOptions(MPI_Comm comm, SPHParams *par)
              "-sph_alpha %g and -sph_beta %g must be >= 0", (double)par->alpha, (double)par->beta);
   PetscCheck(par->nu >= 0 && par->nu <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-sph_nu %g must be in [0, 1] m^2/s (water: 1e-6; 0 is off)", (double)par->nu);
+  PetscCheck(par->nu_alpha >= 0 && par->nu_alpha <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-sph_nu_alpha %g must be in [0, 1] (0 is off; the wave files use 0.0023)", (double)par->nu_alpha);
+  PetscCheck(par->nu == 0 || par->nu_alpha == 0, comm, PETSC_ERR_ARG_INCOMP,
+             "-sph_nu %g and -sph_nu_alpha %g both set the laminar viscosity: give one of them (the other 0)",
+             (double)par->nu, (double)par->nu_alpha);
   PetscCheck(par->visc_boundary >= 0 && par->visc_boundary <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-sph_visc_boundary %g must be in [0, 1]", (double)par->visc_boundary);
   PetscCheck(par->delta >= 0 && par->delta <= 1.0, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -245,5 +254,6 @@ PetscErrorCode SPHParamsSetDepth(SPHParams *par, PetscReal H)
   par->H  = H;
   par->B  = sph_eos_tait_b(par->bcoef, par->rho0, par->g > 0 ? par->g : 9.81, H, par->gamma);
   par->c0 = sph_eos_sound_speed(par->rho0, par->rho0, par->B, par->gamma);
+  if (par->nu_alpha > 0) par->nu = sph_nu_from_alpha(par->nu_alpha, par->h, par->c0);
   PetscFunctionReturn(0);
 }
