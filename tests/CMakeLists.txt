@@ -230,6 +230,17 @@ add_test(NAME solitary_goring_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/ch
 set_tests_properties(solitary_goring_np2 PROPERTIES PROCESSORS 2 LABELS "validation;full" FIXTURES_SETUP solg TIMEOUT 1200 COST 100)
 set_tests_properties(solitary_goring_check PROPERTIES LABELS "validation;full" FIXTURES_REQUIRED solg TIMEOUT 120 ENVIRONMENT "${PY_TEST_ENV}")
 
+# Breaking solitary run-up (H/d 0.3 on the 1:19.85 beach of scripts/bench_accuracy.py's runup_break, d/dx 12, alpha
+# 0.01): the waterline of the connected film reads still water within a spacing, climbs at least 1 cm (measured
+# 2.50 cm, R/d 0.250), never stands above the highest particle on the slope, and runs down again. About 25 s.
+add_test(NAME runup_np2 COMMAND ${CMAKE_COMMAND} -E env ${MPI_TEST_ENV}
+         ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${SPHWAVE} -scene flume -tank_length 6.1 -tank_height 0.35 -tank_depth 0.1
+         -sph_dx 0.00833333 -sph_alpha 0.01 -sph_delta 0.1 -beach_toe 1.1 -beach_cot 19.85 -solitary_hd 0.3
+         -solitary_x 0.52705 -sph_tfinal 5.52 -measure_interval 0.002 -output_dir ${RUNDIR}/runup -quiet)
+add_test(NAME runup_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_runup.py ${RUNDIR}/runup --rise 0.01)
+set_tests_properties(runup_np2 PROPERTIES PROCESSORS 2 LABELS "validation;quick" FIXTURES_SETUP runup TIMEOUT 300)
+set_tests_properties(runup_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED runup TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
+
 # Damping zone: a solitary wave (H/d 0.3, d/dx 10) placed at 0.8 m runs into a 1.2 m zone at the end of a 3 m
 # tank. With a bare end wall its reflection passes the gauge at 1.5 m at t = 3.4 s with 0.72 of the incident crest
 # (measured); with the zone, nothing after 3.1 s may exceed 0.25 of it (measured 0.14). About 20 s on 2 ranks.
