@@ -14,7 +14,10 @@ used; `drive` gives the solver's (sine with a half-cosine ramp, src/scenes/slosh
 
   scripts/slosh_linear.py [--L 1.73] [--h 0.6] [--A 0.032] [--T 1.3] [--phase 90] [--ramp 0] [--x 0.05]
                           [--tfinal 10] [--modes 41]    prints t, eta at x (m) every 0.01 s
+  scripts/slosh_linear.py --check    checks itself (the ctest slosh_linear_theory): the modes' forcing
+                          coefficients sum to x - L/2, and RK4 agrees with the closed form
 """
+import sys
 import argparse
 
 import numpy as np
@@ -90,7 +93,32 @@ def surge_eta_sine(x, t, L, h, A, T, phase_deg=90.0, g=9.81, n=41):
     return an @ np.cos(k * x)
 
 
+def check():
+    """Self-checks against what is known exactly; returns a list of failures."""
+    fails = []
+    L, h = 1.73, 0.6
+    k, _, c = modes(L, h, n=2001)
+    for x in (0.1, 0.5, 1.2):  # the cosine series of x - L/2 (away from the walls, where it converges slowly)
+        v = float(np.sum(c * np.cos(k * x)))
+        if abs(v - (x - L / 2)) > 1e-3:
+            fails.append(f'the cosine series of x - L/2 at x = {x}: {v:.5f}, expected {x - L / 2:.5f}')
+    t = np.arange(0, 5.0 + 1e-9, 0.01)
+    for phase in (90.0, 0.0, 37.0):
+        a = surge_eta(0.05, t, L, h, drive(0.032, 1.3, phase, 0.0))
+        b = surge_eta_sine(0.05, t, L, h, 0.032, 1.3, phase)
+        if np.max(np.abs(a - b)) > 1e-5:
+            fails.append(f'RK4 against the closed form, phase {phase}: {np.max(np.abs(a - b)):.2e} m apart')
+    e0 = surge_eta(0.05, t, L, h, drive(0.032, 1.3, 90.0, 1.3))
+    if abs(e0[0]) > 1e-12 or not np.all(np.isfinite(e0)) or np.max(np.abs(e0)) < 0.01:
+        fails.append('the ramped drive: the surface must start still and then move')
+    return fails
+
+
 if __name__ == '__main__':
+    if '--check' in sys.argv:
+        f = check()
+        print('\n'.join(f'FAIL: {x}' for x in f) if f else 'slosh_linear: the cosine series and the closed form agree; PASS')
+        sys.exit(1 if f else 0)
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--L', type=float, default=1.73)
     ap.add_argument('--h', type=float, default=0.6)

@@ -371,6 +371,11 @@ add_test(NAME slosh_frames_check COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check
          --reference ${CMAKE_SOURCE_DIR}/tests/data/faltinsen_2000_sloshing_eta.csv --ref-tol 0.5)
 set_tests_properties(slosh_frames_check PROPERTIES LABELS "validation;quick" FIXTURES_REQUIRED slosh_frames TIMEOUT 60 ENVIRONMENT "${PY_TEST_ENV}")
 
+# The exact linear surge solution checks itself: its forcing coefficients sum to x - L/2, its RK4 agrees with the
+# closed form for the unramped sine within 1e-5 m (measured 2e-7 m). Under a second.
+add_test(NAME slosh_linear_theory COMMAND ${PY} ${PROJECT_SOURCE_DIR}/scripts/slosh_linear.py --check)
+set_tests_properties(slosh_linear_theory PROPERTIES LABELS "validation;quick" TIMEOUT 60)
+
 # Small-amplitude forced surge (A 8 mm, a quarter of Faltinsen's) with the shipped surge file at h/dx 20 against the
 # exact linear solution in the tank's frame (scripts/slosh_linear.py): wave heights within 10 % on average, the
 # record's rms error within 20 % of the solution's. Measured 6.4 % and 12.0 % (18 s at 2 ranks, AMD EPYC); at h/dx 40
