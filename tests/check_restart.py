@@ -234,7 +234,7 @@ for what, extra, pat in [
         ('missing file', BASE + ['-restart', os.path.join(work, 'nothing.h5')], r'^sphwave: error: -restart \S+nothing\.h5: cannot read the file'),
         ('another scene', dam + ['-restart', ck], r'^sphwave: error: -restart \S+: the checkpoint is of scene flume, this run\'s is dambreak'),
         ('another spacing', BASE + ['-sph_dx', '0.0125', '-restart', ck], r'^sphwave: error: -restart \S+: the checkpoint\'s .* this run\'s'),
-        ('another format', BASE + ['-restart', other_format], r'^sphwave: error: -restart \S+: a checkpoint of format "sphwave checkpoint 0", this sphwave reads "sphwave checkpoint 1" only'),
+        ('another format', BASE + ['-restart', other_format], r'^sphwave: error: -restart \S+: a checkpoint of format "sphwave checkpoint 0", this sphwave reads "sphwave checkpoint 2" only'),
         ('not a checkpoint', BASE + ['-restart', os.path.join(full, 'snap_000000.h5')], r'^sphwave: error: -restart \S+: not a sphwave checkpoint')]:
     r = subprocess.run([mpiexec, '-n', '2', '--oversubscribe', sphwave] + extra + ['-output_dir', os.path.join(work, 'bad')],
                        capture_output=True, text=True, timeout=120)

@@ -19,7 +19,8 @@
 #  error "checkpoint.c writes PetscReal as double"
 #endif
 
-#define CHECKPOINT_FORMAT "sphwave checkpoint 1"
+/* 2: the waterline run-up's maximum (film_runup_max) joined the run's attributes */
+#define CHECKPOINT_FORMAT "sphwave checkpoint 2"
 
 static hid_t MemType(PetscDataType t)
 {
